@@ -1,0 +1,13 @@
+# The engine: no Qt, no OpenGL. Coin is linked privately and used only by io/ (Inventor/VRML).
+file(GLOB_RECURSE EVOGRASP_CORE_SOURCES CONFIGURE_DEPENDS
+     "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+add_library(evograsp_core STATIC ${EVOGRASP_CORE_SOURCES})
+target_include_directories(evograsp_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/..")
+target_link_libraries(evograsp_core
+  PUBLIC Eigen3::Eigen Threads::Threads
+  PRIVATE evograsp_warnings Coin::Coin assimp::assimp fcl Qhull::qhull_r tinyxml2::tinyxml2
+          nlohmann_json::nlohmann_json)
+target_compile_definitions(evograsp_core PRIVATE
+  EVOGRASP_SOURCE_RESOURCE_DIR="${EVOGRASP_RESOURCE_DIR}")
+target_precompile_headers(evograsp_core PRIVATE
+  <Eigen/Core> <Eigen/Geometry> <vector> <string> <memory> <stdexcept>)

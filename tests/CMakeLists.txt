@@ -5,7 +5,7 @@ file(GLOB_RECURSE EVOGRASP_TEST_SOURCES CONFIGURE_DEPENDS
      "${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp"
      "${CMAKE_CURRENT_SOURCE_DIR}/integration/*_test.cpp")
 
-add_library(evograsp_test_support STATIC support/TestPaths.cpp)
+add_library(evograsp_test_support STATIC support/TestPaths.cpp support/TempDir.cpp)
 target_include_directories(evograsp_test_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(evograsp_test_support PUBLIC evograsp_core GTest::gtest)
 target_compile_definitions(evograsp_test_support PRIVATE
@@ -15,9 +15,10 @@ target_compile_definitions(evograsp_test_support PRIVATE
 
 # A shared precompiled header keeps the many small test executables cheap to build.
 add_executable(evograsp_test_pch support/pch_main.cpp)
-target_link_libraries(evograsp_test_pch PRIVATE evograsp_core GTest::gtest GTest::gtest_main)
+target_link_libraries(evograsp_test_pch PRIVATE evograsp_core evograsp_warnings GTest::gtest
+                      GTest::gtest_main)
 target_precompile_headers(evograsp_test_pch PRIVATE <gtest/gtest.h> <Eigen/Core> <Eigen/Geometry>
-                          <vector> <string> <filesystem>)
+                          <vector> <string> <filesystem> <random>)
 
 foreach(src ${EVOGRASP_TEST_SOURCES})
   get_filename_component(name "${src}" NAME_WE)

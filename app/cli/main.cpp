@@ -1,2 +1,42 @@
+// evograsp-cli: the headless scripting surface. JSON result on stdout; progress and errors on
+// stderr; exit 0 on success, 1 on bad input, 2 on bad usage.
+#include <exception>
 #include <iostream>
-int main() { std::cout << "{}\n"; return 0; }
+#include <map>
+
+#include "app/cli/Commands.h"
+#include "core/Errors.h"
+
+namespace {
+const char* kUsage =
+    "usage: evograsp-cli <command> [options]\n"
+    "commands:\n"
+    "  info --hand H [--object O] [--scale S]   describe a hand and/or object (built-in name or "
+    "file)\n";
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace evograsp::cli;
+  using Runner = nlohmann::json (*)(const CommandLine&);
+  const std::map<std::string, Runner> commands = {{"info", &runInfo}};
+  try {
+    const CommandLine args(argc, argv);
+    if (args.command().empty() || args.command() == "help" || args.flag("help")) {
+      std::cerr << kUsage;
+      return args.command().empty() ? 2 : 0;
+    }
+    const auto it = commands.find(args.command());
+    if (it == commands.end()) throw UsageError{"unknown command '" + args.command() + "'"};
+    std::cout << it->second(args).dump(2) << "\n";
+    return 0;
+  } catch (const UsageError& e) {
+    std::cerr << "evograsp-cli: " << e.message << "\n" << kUsage;
+    return 2;
+  } catch (const evograsp::Error& e) {
+    std::cerr << "evograsp-cli: error: " << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "evograsp-cli: internal error: " << e.what() << "\n";
+    return 3;
+  }
+}

@@ -92,6 +92,7 @@ struct HandModel {
   Eigen::Isometry3d X_HA = Eigen::Isometry3d::Identity();  // approach frame in the hand frame
   EigenGraspBasis eigengrasps;
   std::vector<std::pair<int, int>> disabled_collisions;  // link pairs declared in the file
+  std::vector<std::string> warnings;  // what the loader accepted but corrected (e.g. clamping)
 
   int dofCount() const { return static_cast<int>(dofs.size()); }
   int jointCount() const { return static_cast<int>(joints.size()); }

@@ -1,0 +1,13 @@
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include "app/cli/CommandLine.h"
+
+namespace evograsp::cli {
+
+// Each command returns its JSON result; main prints it. Errors are thrown (evograsp::Error for
+// bad input, UsageError for bad arguments) and main reports them on stderr.
+nlohmann::json runInfo(const CommandLine& args);
+
+}  // namespace evograsp::cli

@@ -1,0 +1,16 @@
+#pragma once
+
+#include <filesystem>
+
+#include "core/model/HandModel.h"
+#include "core/model/Material.h"
+
+namespace evograsp::io {
+
+// Reads a GraspIt! robot XML with everything it references: body files and their meshes
+// (<robotdir>/iv/), the eigengrasp and virtual-contact files (<robotdir>/). Without an
+// eigengrasp file the hand gets GraspIt!'s identity basis. Throws LoadError naming the file
+// and element of the first problem.
+HandModel loadHand(const std::filesystem::path& robot_xml, const FrictionTable& friction = {});
+
+}  // namespace evograsp::io

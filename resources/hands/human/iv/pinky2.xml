@@ -1,0 +1,6 @@
+<?xml version="1.0" ?>
+<root>
+    <material>plastic</material>
+    <mass>150</mass>
+    <geometryFile type="off">pinky2.off</geometryFile>
+</root>

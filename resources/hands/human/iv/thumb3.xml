@@ -1,0 +1,7 @@
+<?xml version="1.0" ?>
+<root>
+    <material>rubber</material>
+    <youngs>1.5e6</youngs>
+    <mass>150</mass>
+    <geometryFile type="off">thumb3.off</geometryFile>
+</root>

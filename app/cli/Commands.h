@@ -9,5 +9,6 @@ namespace evograsp::cli {
 // Each command returns its JSON result; main prints it. Errors are thrown (evograsp::Error for
 // bad input, UsageError for bad arguments) and main reports them on stderr.
 nlohmann::json runInfo(const CommandLine& args);
+nlohmann::json runEnergy(const CommandLine& args);
 
 }  // namespace evograsp::cli

@@ -12,13 +12,16 @@ const char* kUsage =
     "usage: evograsp-cli <command> [options]\n"
     "commands:\n"
     "  info --hand H [--object O] [--scale S]   describe a hand and/or object (built-in name or "
-    "file)\n";
+    "file)\n"
+    "  energy --hand H --object O (--state \"v...\" | --pose \"tx ty tz qw qx qy qz\" --dofs \"d...\")\n"
+    "         [--contacts]                      legality and contact energy Q_pre of one hand "
+    "placement\n";
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace evograsp::cli;
   using Runner = nlohmann::json (*)(const CommandLine&);
-  const std::map<std::string, Runner> commands = {{"info", &runInfo}};
+  const std::map<std::string, Runner> commands = {{"info", &runInfo}, {"energy", &runEnergy}};
   try {
     const CommandLine args(argc, argv);
     if (args.command().empty() || args.command() == "help" || args.flag("help")) {

@@ -1,0 +1,28 @@
+#pragma once
+
+#include <Eigen/Geometry>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "app/cli/CommandLine.h"
+#include "core/evaluation/GraspProblem.h"
+
+namespace evograsp::cli {
+
+// --hand, --object (and --scale for bare meshes) → a ready GraspProblem. Progress on stderr.
+std::unique_ptr<GraspProblem> loadProblem(const CommandLine& args);
+
+// "--pose tx ty tz qw qx qy qz": mm and a unit quaternion (w first). A quaternion within 1e-3
+// of unit length is normalised; anything else is an error, as are non-finite values.
+Eigen::Isometry3d parsePose(const CommandLine& args, const std::string& option = "pose");
+// "--dofs d0 d1 ...": exactly the hand's DOF count, finite and inside the DOF ranges.
+Eigen::VectorXd parseDofs(const CommandLine& args, const HandModel& hand,
+                          const std::string& option = "dofs");
+// "--state v0 v1 ...": a chromosome of the problem's search space, checked against its ranges.
+std::vector<double> parseState(const CommandLine& args, const SearchSpace& space,
+                               const std::string& option = "state");
+
+nlohmann::json poseJson(const Eigen::Isometry3d& X);
+nlohmann::json vectorJson(const Eigen::Ref<const Eigen::VectorXd>& v);
+
+}  // namespace evograsp::cli

@@ -1,0 +1,81 @@
+#pragma once
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "core/collision/MeshCollision.h"
+#include "core/collision/SphereCover.h"
+#include "core/geometry/MeshDistanceField.h"
+#include "core/model/HandModel.h"
+
+namespace evograsp {
+
+struct HandCollisionOptions {
+  // Radius of the spheres that cover each link's surface for culling. Smaller spheres cull
+  // closer to the surface but cost more queries per link.
+  double cover_radius_mm = 6.0;
+  // Link pairs closer than this in the loaded posture never collide (GraspIt!'s contact
+  // threshold): they touch by design, like a knuckle and its palm socket.
+  double contact_threshold_mm = 0.2;
+};
+
+// Which links interpenetrate something, for reports. Bit l of each mask is link l.
+struct CollisionReport {
+  std::uint64_t with_object = 0;
+  std::uint64_t with_hand = 0;
+  std::vector<std::pair<int, int>> link_pairs;
+  bool any() const { return with_object != 0 || with_hand != 0; }
+};
+
+// Immutable collision data of one hand and one object: a bounding-volume tree per link and for
+// the object, sphere covers for culling, and the link pairs that may collide with each other
+// (GraspIt!'s rules: not within one chain, not a chain's first link with the palm, not pairs the
+// file disables, not pairs already touching in the loaded posture). Share it between threads;
+// each thread brings its own CollisionScratch.
+//
+// Legality is exact in FCL's sense (a triangle of one body intersects a triangle of the other).
+// The culling only skips a pair when a distance bound proves no triangle pair can meet, so its
+// answers are FCL's answers.
+class HandCollisionModel {
+ public:
+  HandCollisionModel(const HandModel& hand, const TriangleMesh& object_mesh,
+                     HandCollisionOptions options = {});
+
+  // True when no link interpenetrates the object or another link. X_OH is the hand in the
+  // object frame, X_HL the link poses in the hand frame. `field` is the object's distance field.
+  bool legal(const Eigen::Isometry3d& X_OH, const std::vector<Eigen::Isometry3d>& X_HL,
+             const MeshDistanceField& field, CollisionScratch& scratch) const;
+
+  // Same test, but visits every pair and says which collide.
+  CollisionReport report(const Eigen::Isometry3d& X_OH, const std::vector<Eigen::Isometry3d>& X_HL,
+                         CollisionScratch& scratch) const;
+
+  bool linkHitsObject(int link, const Eigen::Isometry3d& X_OL, const MeshDistanceField* field,
+                      CollisionScratch& scratch) const;
+  bool linksCollide(int a, int b, const std::vector<Eigen::Isometry3d>& X_HL,
+                    CollisionScratch& scratch) const;
+
+  const std::vector<std::pair<int, int>>& selfPairs() const { return self_pairs_; }
+  const CollisionMesh& objectMesh() const { return object_; }
+  const CollisionMesh& linkMesh(int link) const {
+    return links_[static_cast<std::size_t>(link)].mesh;
+  }
+  bool linkCollides(int link) const { return links_[static_cast<std::size_t>(link)].collides; }
+  const Sphere& linkBound(int link) const { return links_[static_cast<std::size_t>(link)].bound; }
+
+ private:
+  struct LinkData {
+    CollisionMesh mesh;
+    Sphere bound;               // link frame
+    std::vector<Sphere> cover;  // link frame
+    bool collides = true;
+  };
+  std::vector<LinkData> links_;
+  CollisionMesh object_;
+  std::vector<std::pair<int, int>> self_pairs_;
+};
+
+}  // namespace evograsp

@@ -1,0 +1,12 @@
+#include "core/evaluation/GraspProblem.h"
+
+namespace evograsp {
+
+GraspProblem::GraspProblem(HandModel hand, ObjectModel object, GraspProblemOptions options)
+    : hand_(std::move(hand)),
+      object_(std::move(object)),
+      space_(options.space ? *options.space : SearchSpace::forHand(hand_)),
+      field_(std::make_unique<MeshDistanceField>(object_.mesh, options.distance_field)),
+      collision_(std::make_unique<HandCollisionModel>(hand_, object_.mesh, options.collision)) {}
+
+}  // namespace evograsp

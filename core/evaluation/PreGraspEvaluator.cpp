@@ -1,0 +1,66 @@
+#include "core/evaluation/PreGraspEvaluator.h"
+
+#include <limits>
+
+#include "core/Errors.h"
+#include "core/energy/ContactEnergy.h"
+#include "core/parallel/ThreadPool.h"
+
+namespace evograsp {
+
+EvaluationScratch::EvaluationScratch(const GraspProblem& problem)
+    : hand(problem.hand()), dofs(problem.hand().dofCount()) {}
+
+namespace {
+Evaluation evaluatePlaced(const GraspProblem& problem, const Eigen::Isometry3d& X_OH,
+                          EvaluationScratch& scratch) {
+  forwardKinematics(problem.hand(), scratch.hand);
+  Evaluation e;
+  e.legal = problem.collision().legal(X_OH, scratch.hand.X_HL, problem.distanceField(),
+                                      scratch.collision);
+  e.energy = e.legal ? contactEnergy(problem.hand().virtual_contacts, X_OH, scratch.hand.X_HL,
+                                     problem.distanceField())
+                     : std::numeric_limits<double>::infinity();
+  return e;
+}
+}  // namespace
+
+Evaluation evaluateState(const GraspProblem& problem, const double* state,
+                         EvaluationScratch& scratch) {
+  const SearchSpace& space = problem.space();
+  const Eigen::Isometry3d X_OH = space.handPose(state);
+  space.dofValues(state, scratch.hand.dof_values);
+  computeJointValues(problem.hand(), scratch.hand.dof_values, scratch.hand.joint_values);
+  return evaluatePlaced(problem, X_OH, scratch);
+}
+
+Evaluation evaluatePose(const GraspProblem& problem, const Eigen::Isometry3d& X_OH,
+                        const Eigen::Ref<const Eigen::VectorXd>& dofs, EvaluationScratch& scratch) {
+  if (dofs.size() != problem.hand().dofCount())
+    throw InvalidArgument("expected " + std::to_string(problem.hand().dofCount()) +
+                          " DOF values, got " + std::to_string(dofs.size()));
+  scratch.hand.dof_values = dofs;
+  computeJointValues(problem.hand(), scratch.hand.dof_values, scratch.hand.joint_values);
+  return evaluatePlaced(problem, X_OH, scratch);
+}
+
+void evaluateBatch(const GraspProblem& problem, const double* states, std::size_t count,
+                   Evaluation* results, ThreadPool& pool, std::vector<EvaluationScratch>& scratch) {
+  if (scratch.size() < static_cast<std::size_t>(pool.size()))
+    throw InvalidArgument("evaluateBatch needs one scratch per pool worker");
+  const auto stride = static_cast<std::size_t>(problem.space().size());
+  pool.parallelFor(count, [&](std::size_t begin, std::size_t end, int worker) {
+    EvaluationScratch& s = scratch[static_cast<std::size_t>(worker)];
+    for (std::size_t i = begin; i < end; ++i)
+      results[i] = evaluateState(problem, states + i * stride, s);
+  });
+}
+
+std::vector<EvaluationScratch> makeScratch(const GraspProblem& problem, int count) {
+  std::vector<EvaluationScratch> scratch;
+  scratch.reserve(static_cast<std::size_t>(count));
+  for (int i = 0; i < count; ++i) scratch.emplace_back(problem);
+  return scratch;
+}
+
+}  // namespace evograsp

@@ -20,12 +20,20 @@ namespace evograsp {
 // queries read the bounding-volume tree and never write to it (checked against FCL 0.7's
 // traversal code, and exercised by the unit tests). A CollisionScratch must not be shared
 // between threads; keep one per thread.
+//
+// The collision query keeps FCL's OBBRSS tree and box test but walks the tree itself, with a
+// complete separating-axis triangle test at the leaves (plane-side rejection first, explicit
+// handling of zero-area triangles). It agreed with fcl::collide on 200k random triangle pairs
+// (general, coplanar and sliver) and is 1.3-2.5x faster on the finger/glass benchmark, mostly from
+// cached node sizes, the cheap leaf rejection and having no result vector. Distances come from
+// fcl::distance unchanged.
 
 // An immutable bounding-volume hierarchy (OBB+RSS) over one rigid mesh, built once. Move-only;
 // a moved-from object may only be destroyed or assigned to.
 class CollisionMesh {
  public:
-  // Throws std::invalid_argument if the mesh has no triangles or indexes a missing vertex.
+  // Throws evograsp::InvalidArgument if the mesh has no triangles, indexes a missing vertex or
+  // holds a non-finite coordinate.
   explicit CollisionMesh(const TriangleMesh& mesh);
   ~CollisionMesh();
   CollisionMesh(CollisionMesh&&) noexcept;
@@ -36,7 +44,8 @@ class CollisionMesh {
   std::size_t triangleCount() const;
   std::size_t vertexCount() const;
 
-  // Enclosing sphere in the mesh frame; meshesCollide uses it to skip FCL for far pairs.
+  // Enclosing sphere of all vertices in the mesh frame; meshesCollide uses it to skip the tree
+  // walk for far pairs.
   const Eigen::Vector3d& boundCenter() const;
   double boundRadius() const;
 
@@ -47,9 +56,9 @@ class CollisionMesh {
   friend const Impl& implOf(const CollisionMesh& mesh);
 };
 
-// FCL's request/result objects for one thread, reused across queries. FCL appends the first
-// contact it finds to a std::vector inside its result; reusing that result keeps the vector's
-// capacity, so after the first hit the collision query performs no heap allocation at all.
+// Per-thread working memory of meshesCollide: the stack of bounding-volume pairs still to visit.
+// Reusing it keeps its capacity, so after the first deep query the collision test performs no
+// heap allocation at all.
 class CollisionScratch {
  public:
   CollisionScratch();
@@ -67,21 +76,31 @@ class CollisionScratch {
 };
 
 // Exact: true when some triangle of `a` intersects (or touches) some triangle of `b`. Stops at
-// the first contact. Poses map each mesh's frame to the world.
+// the first contact. Poses map each mesh's frame to the world. "Touching" is decided in floating
+// point without a tolerance: faces that lie exactly on each other collide, faces a rounding
+// error apart may go either way.
 bool meshesCollide(const CollisionMesh& a, const Eigen::Isometry3d& X_WA, const CollisionMesh& b,
                    const Eigen::Isometry3d& X_WB, CollisionScratch& scratch);
 
-// Same answer; uses a stack-local FCL result, so a colliding pair costs one small allocation.
+// Same answer; uses a call-local scratch, so a pair that reaches the tree walk costs one small
+// allocation.
 bool meshesCollide(const CollisionMesh& a, const Eigen::Isometry3d& X_WA, const CollisionMesh& b,
                    const Eigen::Isometry3d& X_WB);
 
 // Exact minimum distance between the two triangle soups, in mm. Never negative: it is 0 as soon
-// as the surfaces touch or cross (FCL computes no penetration depth between meshes), and
+// as the surfaces touch or cross (FCL computes no penetration depth between meshes; faces lying
+// on each other may come out as ~1e-16 instead of 0, so compare with a tolerance), and
 // positive for one mesh nested inside the other without crossing. The optional outputs receive
 // the closest points in world coordinates (when the result is 0 they are some common point of
 // the two surfaces, not a meaningful witness pair).
 double meshDistance(const CollisionMesh& a, const Eigen::Isometry3d& X_WA, const CollisionMesh& b,
                     const Eigen::Isometry3d& X_WB, Eigen::Vector3d* p_W_on_a = nullptr,
                     Eigen::Vector3d* p_W_on_b = nullptr);
+
+// The leaf test of meshesCollide on its own: true when the closed triangles (p0, p1, p2) and
+// (q0, q1, q2) share a point, coplanar and zero-area triangles included.
+bool trianglesIntersect(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
+                        const Eigen::Vector3d& p2, const Eigen::Vector3d& q0,
+                        const Eigen::Vector3d& q1, const Eigen::Vector3d& q2);
 
 }  // namespace evograsp

@@ -1,0 +1,292 @@
+#include "core/collision/MeshCollision.h"
+
+#include <fcl/fcl.h>
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <utility>
+#include <vector>
+
+#include "core/Errors.h"
+#include "core/collision/SphereCover.h"
+
+namespace evograsp {
+
+struct CollisionMesh::Impl {
+  fcl::BVHModel<fcl::OBBRSSd> bvh;
+  // bv.size() of every node, cached because the descent rule asks for it at every visit.
+  std::vector<double> node_size;
+  std::vector<bool> degenerate;  // per triangle: (nearly) zero area, see trianglesTouch
+  Sphere bound;
+};
+
+struct CollisionScratch::Impl {
+  std::vector<std::pair<int, int>> stack;
+};
+
+const CollisionMesh::Impl& implOf(const CollisionMesh& mesh) {
+  assert(mesh.impl_ && "CollisionMesh used after being moved from");
+  return *mesh.impl_;
+}
+
+CollisionScratch::Impl& implOf(CollisionScratch& scratch) {
+  assert(scratch.impl_ && "CollisionScratch used after being moved from");
+  return *scratch.impl_;
+}
+
+namespace {
+
+using Vec3 = Eigen::Vector3d;
+
+// Below this sine of the smallest angle a triangle counts as a segment: its computed normal is
+// then mostly rounding noise, so the in-plane axes built from it cannot be trusted.
+constexpr double kDegenerateSine = 1e-10;
+
+bool isDegenerate(const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 ab = b - a, ac = c - a;
+  const double scale = std::max({ab.squaredNorm(), ac.squaredNorm(), (c - b).squaredNorm()});
+  return ab.cross(ac).squaredNorm() <= kDegenerateSine * kDegenerateSine * scale * scale;
+}
+
+// True when `axis` separates the two triangles. Touching projections do not separate.
+bool separates(const Vec3& axis, const Vec3 (&p)[3], const Vec3 (&q)[3]) {
+  const double p0 = axis.dot(p[0]), p1 = axis.dot(p[1]), p2 = axis.dot(p[2]);
+  const double q0 = axis.dot(q[0]), q1 = axis.dot(q[1]), q2 = axis.dot(q[2]);
+  return std::max({p0, p1, p2}) < std::min({q0, q1, q2}) ||
+         std::max({q0, q1, q2}) < std::min({p0, p1, p2});
+}
+
+// The longest edge of a (nearly) collinear triangle spans all three corners.
+std::pair<Vec3, Vec3> spanOf(const Vec3 (&t)[3]) {
+  const double d01 = (t[1] - t[0]).squaredNorm(), d12 = (t[2] - t[1]).squaredNorm(),
+               d20 = (t[0] - t[2]).squaredNorm();
+  if (d01 >= d12 && d01 >= d20) return {t[0], t[1]};
+  if (d12 >= d20) return {t[1], t[2]};
+  return {t[2], t[0]};
+}
+
+// Squared distance between segments [p0,p1] and [q0,q1] (Ericson, Real-Time Collision Detection
+// 5.1.9), including the point cases.
+double segmentSegmentDistance2(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1) {
+  const Vec3 d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
+  const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
+  double s = 0.0, t = 0.0;
+  if (a <= 0.0 && e <= 0.0) return r.squaredNorm();
+  if (a <= 0.0) {
+    t = std::clamp(f / e, 0.0, 1.0);
+  } else {
+    const double c = d1.dot(r);
+    if (e <= 0.0) {
+      s = std::clamp(-c / a, 0.0, 1.0);
+    } else {
+      const double b = d1.dot(d2), denom = a * e - b * b;
+      s = denom > 0.0 ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
+      t = (b * s + f) / e;
+      if (t < 0.0) {
+        t = 0.0;
+        s = std::clamp(-c / a, 0.0, 1.0);
+      } else if (t > 1.0) {
+        t = 1.0;
+        s = std::clamp((b - c) / a, 0.0, 1.0);
+      }
+    }
+  }
+  return (p0 + s * d1 - (q0 + t * d2)).squaredNorm();
+}
+
+// Exact (up to rounding) triangle-triangle intersection, touching included. Separating-axis
+// test over a complete axis set: both normals and the nine edge-edge crosses settle every
+// non-coplanar pair, the in-plane edge normals n x e settle coplanar ones. A zero-area triangle
+// has no usable normal, so the other triangle's in-plane normals to its edges take over; two of
+// them are compared by segment distance. Coordinates are taken relative to p[0] by the caller,
+// which keeps the projections small and their rounding with them.
+bool trianglesTouch(const Vec3 (&p)[3], bool p_degenerate, const Vec3 (&q)[3], bool q_degenerate) {
+  if (p_degenerate && q_degenerate) {
+    const auto [p0, p1] = spanOf(p);
+    const auto [q0, q1] = spanOf(q);
+    const double scale = std::max({p0.lpNorm<Eigen::Infinity>(), p1.lpNorm<Eigen::Infinity>(),
+                                   q0.lpNorm<Eigen::Infinity>(), q1.lpNorm<Eigen::Infinity>()});
+    const double tolerance = 1e-12 * scale;
+    return segmentSegmentDistance2(p0, p1, q0, q1) <= tolerance * tolerance;
+  }
+
+  const Vec3 e[3] = {p[1] - p[0], p[2] - p[1], p[0] - p[2]};
+  const Vec3 f[3] = {q[1] - q[0], q[2] - q[1], q[0] - q[2]};
+  const Vec3 n = e[0].cross(e[1]);
+  const Vec3 m = f[0].cross(f[1]);
+
+  // Plane-side tests first: they reject most leaf pairs with three dot products each.
+  if (!p_degenerate && separates(n, p, q)) return false;
+  if (!q_degenerate && separates(m, p, q)) return false;
+
+  for (const Vec3& ei : e)
+    for (const Vec3& fj : f)
+      if (separates(ei.cross(fj), p, q)) return false;
+
+  // For coplanar triangles n and m are parallel, so either set of in-plane normals would do;
+  // both are tested because "coplanar" is only approximately true in floating point.
+  if (!p_degenerate)
+    for (const Vec3& ei : e)
+      if (separates(n.cross(ei), p, q)) return false;
+  if (!q_degenerate)
+    for (const Vec3& fj : f)
+      if (separates(m.cross(fj), p, q)) return false;
+  if (p_degenerate)
+    for (const Vec3& ei : e)
+      if (separates(m.cross(ei), p, q)) return false;
+  if (q_degenerate)
+    for (const Vec3& fj : f)
+      if (separates(n.cross(fj), p, q)) return false;
+  return true;
+}
+
+fcl::Transform3d toFcl(const Eigen::Isometry3d& X) {
+  fcl::Transform3d t;
+  t.linear() = X.linear();
+  t.translation() = X.translation();
+  return t;
+}
+
+// The bounding-volume tree walk of FCL's MeshCollisionTraversalNodeOBBRSS (same box test, same
+// descent rule: split the larger volume), with our triangle test at the leaves. R, T place b's
+// frame in a's.
+bool treesTouch(const CollisionMesh::Impl& a, const CollisionMesh::Impl& b,
+                const Eigen::Matrix3d& R, const Vec3& T, std::vector<std::pair<int, int>>& stack) {
+  const auto& va = a.bvh.vertices;
+  const auto& vb = b.bvh.vertices;
+  stack.clear();
+  stack.emplace_back(0, 0);
+  while (!stack.empty()) {
+    const auto [ia, ib] = stack.back();
+    stack.pop_back();
+    const fcl::BVNode<fcl::OBBRSSd>& na = a.bvh.getBV(ia);
+    const fcl::BVNode<fcl::OBBRSSd>& nb = b.bvh.getBV(ib);
+    if (!fcl::overlap(R, T, na.bv, nb.bv)) continue;
+    const bool leaf_a = na.isLeaf(), leaf_b = nb.isLeaf();
+    if (leaf_a && leaf_b) {
+      const int ta = na.primitiveId(), tb = nb.primitiveId();
+      const fcl::Triangle& ka = a.bvh.tri_indices[ta];
+      const fcl::Triangle& kb = b.bvh.tri_indices[tb];
+      const Vec3 origin = va[ka[0]];
+      const Vec3 p[3] = {Vec3::Zero(), va[ka[1]] - origin, va[ka[2]] - origin};
+      const Vec3 shift = T - origin;
+      const Vec3 q[3] = {R * vb[kb[0]] + shift, R * vb[kb[1]] + shift, R * vb[kb[2]] + shift};
+      if (trianglesTouch(p, a.degenerate[static_cast<std::size_t>(ta)], q,
+                         b.degenerate[static_cast<std::size_t>(tb)]))
+        return true;
+      continue;
+    }
+    if (leaf_b || (!leaf_a && a.node_size[static_cast<std::size_t>(ia)] >
+                                  b.node_size[static_cast<std::size_t>(ib)])) {
+      stack.emplace_back(na.leftChild(), ib);
+      stack.emplace_back(na.rightChild(), ib);
+    } else {
+      stack.emplace_back(ia, nb.leftChild());
+      stack.emplace_back(ia, nb.rightChild());
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+CollisionMesh::CollisionMesh(const TriangleMesh& mesh) {
+  requireValidMesh(mesh, "CollisionMesh");
+  auto impl = std::make_unique<Impl>();
+
+  std::vector<fcl::Triangle> triangles;
+  triangles.reserve(mesh.triangles.size());
+  impl->degenerate.reserve(mesh.triangles.size());
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const Eigen::Vector3i& k = mesh.triangles[t];
+    triangles.emplace_back(static_cast<std::size_t>(k[0]), static_cast<std::size_t>(k[1]),
+                           static_cast<std::size_t>(k[2]));
+    impl->degenerate.push_back(
+        isDegenerate(mesh.corner(t, 0), mesh.corner(t, 1), mesh.corner(t, 2)));
+  }
+  if (impl->bvh.beginModel(static_cast<int>(triangles.size()),
+                           static_cast<int>(mesh.vertices.size())) != fcl::BVH_OK ||
+      impl->bvh.addSubModel(mesh.vertices, triangles) != fcl::BVH_OK ||
+      impl->bvh.endModel() != fcl::BVH_OK)
+    throw Error("CollisionMesh: FCL failed to build the bounding-volume tree");
+
+  impl->node_size.resize(static_cast<std::size_t>(impl->bvh.getNumBVs()));
+  for (int i = 0; i < impl->bvh.getNumBVs(); ++i)
+    impl->node_size[static_cast<std::size_t>(i)] = impl->bvh.getBV(i).bv.size();
+  impl->bound = boundingSphere(mesh);
+  impl_ = std::move(impl);
+}
+
+CollisionMesh::~CollisionMesh() = default;
+CollisionMesh::CollisionMesh(CollisionMesh&&) noexcept = default;
+CollisionMesh& CollisionMesh::operator=(CollisionMesh&&) noexcept = default;
+
+std::size_t CollisionMesh::triangleCount() const {
+  return static_cast<std::size_t>(implOf(*this).bvh.num_tris);
+}
+std::size_t CollisionMesh::vertexCount() const {
+  return static_cast<std::size_t>(implOf(*this).bvh.num_vertices);
+}
+const Eigen::Vector3d& CollisionMesh::boundCenter() const {
+  return implOf(*this).bound.center;
+}
+double CollisionMesh::boundRadius() const {
+  return implOf(*this).bound.radius;
+}
+
+CollisionScratch::CollisionScratch() : impl_(std::make_unique<Impl>()) {
+  // Deep enough for the tree pairs we meet (about depth_a + depth_b entries), so even the first
+  // query rarely grows it.
+  impl_->stack.reserve(128);
+}
+CollisionScratch::~CollisionScratch() = default;
+CollisionScratch::CollisionScratch(CollisionScratch&&) noexcept = default;
+CollisionScratch& CollisionScratch::operator=(CollisionScratch&&) noexcept = default;
+
+bool meshesCollide(const CollisionMesh& a, const Eigen::Isometry3d& X_WA, const CollisionMesh& b,
+                   const Eigen::Isometry3d& X_WB, CollisionScratch& scratch) {
+  const CollisionMesh::Impl& ia = implOf(a);
+  const CollisionMesh::Impl& ib = implOf(b);
+  const double reach = ia.bound.radius + ib.bound.radius;
+  if ((X_WA * ia.bound.center - X_WB * ib.bound.center).squaredNorm() > reach * reach) return false;
+
+  const Eigen::Matrix3d R = X_WA.linear().transpose() * X_WB.linear();
+  const Vec3 T = X_WA.linear().transpose() * (X_WB.translation() - X_WA.translation());
+  return treesTouch(ia, ib, R, T, implOf(scratch).stack);
+}
+
+bool meshesCollide(const CollisionMesh& a, const Eigen::Isometry3d& X_WA, const CollisionMesh& b,
+                   const Eigen::Isometry3d& X_WB) {
+  CollisionScratch scratch;
+  return meshesCollide(a, X_WA, b, X_WB, scratch);
+}
+
+double meshDistance(const CollisionMesh& a, const Eigen::Isometry3d& X_WA, const CollisionMesh& b,
+                    const Eigen::Isometry3d& X_WB, Eigen::Vector3d* p_W_on_a,
+                    Eigen::Vector3d* p_W_on_b) {
+  const CollisionMesh::Impl& ia = implOf(a);
+  const CollisionMesh::Impl& ib = implOf(b);
+  const bool want_points = p_W_on_a != nullptr || p_W_on_b != nullptr;
+  // rel_err = abs_err = 0: the tree walk prunes only volumes that cannot hold a closer pair,
+  // so the result is the exact triangle-soup distance.
+  fcl::DistanceRequestd request(want_points);
+  request.rel_err = 0.0;
+  request.abs_err = 0.0;
+  fcl::DistanceResultd result;
+  fcl::distance(&ia.bvh, toFcl(X_WA), &ib.bvh, toFcl(X_WB), request, result);
+  // FCL leaves the points in world coordinates for BVH pairs (it maps them by tf1 afterwards).
+  if (p_W_on_a) *p_W_on_a = result.nearest_points[0];
+  if (p_W_on_b) *p_W_on_b = result.nearest_points[1];
+  return std::max(0.0, result.min_distance);
+}
+
+bool trianglesIntersect(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
+                        const Eigen::Vector3d& p2, const Eigen::Vector3d& q0,
+                        const Eigen::Vector3d& q1, const Eigen::Vector3d& q2) {
+  const Vec3 p[3] = {Vec3::Zero(), p1 - p0, p2 - p0};
+  const Vec3 q[3] = {q0 - p0, q1 - p0, q2 - p0};
+  return trianglesTouch(p, isDegenerate(p0, p1, p2), q, isDegenerate(q0, q1, q2));
+}
+
+}  // namespace evograsp

@@ -4,5 +4,6 @@ foreach(src ${EVOGRASP_BENCH_SOURCES})
   get_filename_component(name "${src}" NAME_WE)
   add_executable(${name} "${src}")
   target_link_libraries(${name} PRIVATE evograsp_core evograsp_warnings benchmark::benchmark)
-  target_compile_definitions(${name} PRIVATE EVOGRASP_BENCH_SHARED_DIR="${EVOGRASP_SHARED_DIR}")
+  target_compile_definitions(${name} PRIVATE EVOGRASP_BENCH_SHARED_DIR="${EVOGRASP_SHARED_DIR}"
+                             EVOGRASP_BENCH_RESOURCE_DIR="${EVOGRASP_RESOURCE_DIR}")
 endforeach()

@@ -1,0 +1,122 @@
+// Evaluations per second of the planner's inner loop (pose + FK + legality + Q_pre), for
+// uniform random states and for legal states touching the object, on one thread and on all.
+// GraspIt!'s own rates on this machine are in graspit-results/throughput.json.
+//
+//   bench_energy [--benchmark_filter=Barrett/glass]
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <thread>
+
+#include "core/evaluation/PreGraspEvaluator.h"
+#include "core/evaluation/StateSampler.h"
+#include "core/io/HandLoader.h"
+#include "core/io/ObjectLoader.h"
+#include "core/parallel/ThreadPool.h"
+
+namespace fs = std::filesystem;
+using namespace evograsp;
+
+namespace {
+
+struct Workload {
+  std::unique_ptr<GraspProblem> problem;
+  std::vector<double> uniform;  // 20,000 states, as in throughput.json
+  std::vector<double> near;     // 500 legal near-object states, cycled
+};
+
+// Problems are expensive to build; each (hand, object) is built once for all its benchmarks.
+Workload& workload(const fs::path& hand, const fs::path& object) {
+  static std::map<std::string, std::unique_ptr<Workload>> cache;
+  auto& slot = cache[hand.string() + "|" + object.string()];
+  if (!slot) {
+    slot = std::make_unique<Workload>();
+    slot->problem = std::make_unique<GraspProblem>(io::loadHand(hand), io::loadObject(object));
+    slot->uniform = sampleUniformStates(slot->problem->space(), 20000, 11);
+    slot->near = sampleNearStates(*slot->problem, 500, 7);
+  }
+  return *slot;
+}
+
+void run(benchmark::State& bench, const fs::path& hand, const fs::path& object, bool near,
+         int threads) {
+  Workload& w = workload(hand, object);
+  const GraspProblem& problem = *w.problem;
+  const std::vector<double>& states = near ? w.near : w.uniform;
+  const auto stride = static_cast<std::size_t>(problem.space().size());
+  const std::size_t count = states.size() / stride;
+  std::size_t legal = 0, evaluated = 0;
+  double checksum = 0;
+  if (threads == 1) {
+    EvaluationScratch scratch(problem);
+    std::size_t i = 0;
+    for (auto _ : bench) {
+      const Evaluation e = evaluateState(problem, states.data() + (i % count) * stride, scratch);
+      legal += e.legal;
+      if (e.legal) checksum += e.energy;
+      ++i;
+    }
+    evaluated = i;
+  } else {
+    ThreadPool pool(threads);
+    auto scratch = makeScratch(problem, pool.size());
+    std::vector<Evaluation> results(count);
+    for (auto _ : bench) {
+      evaluateBatch(problem, states.data(), count, results.data(), pool, scratch);
+      for (const Evaluation& e : results) legal += e.legal;
+      evaluated += count;
+    }
+  }
+  benchmark::DoNotOptimize(checksum);
+  bench.SetItemsProcessed(static_cast<int64_t>(evaluated));
+  bench.counters["legal_fraction"] = evaluated ? static_cast<double>(legal) / evaluated : 0.0;
+  bench.counters["threads"] = threads;
+}
+
+void registerAll() {
+  const fs::path shared = fs::path(EVOGRASP_BENCH_SHARED_DIR) / "graspit-models" / "models";
+  const fs::path resources = EVOGRASP_BENCH_RESOURCE_DIR;
+  struct Hand {
+    std::string name;
+    fs::path file;
+  };
+  std::vector<std::pair<Hand, std::vector<fs::path>>> cases;
+  if (fs::is_directory(shared)) {
+    const std::vector<fs::path> objects = {shared / "objects/glass.xml", shared / "objects/mug.xml",
+                                           shared / "objects/flask.xml"};
+    cases.push_back({{"Barrett", shared / "robots/Barrett/Barrett.xml"}, objects});
+    cases.push_back({{"HumanHand20DOF", shared / "robots/HumanHand/HumanHand20DOF.xml"}, objects});
+  } else {
+    std::cerr << "GraspIt! models not found beside the checkout; benchmarking built-ins only\n";
+  }
+  const std::vector<fs::path> own = {resources / "objects/glass.xml", resources / "objects/mug.xml"};
+  cases.push_back({{"barrett", resources / "hands/barrett/barrett.xml"}, own});
+  cases.push_back({{"human", resources / "hands/human/human.xml"}, own});
+
+  const int all = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  for (const auto& [hand, objects] : cases)
+    for (const auto& object : objects)
+      for (bool near : {false, true})
+        for (int threads : all > 1 ? std::vector<int>{1, all} : std::vector<int>{1}) {
+          const std::string name = "Energy/" + hand.name + "/" + object.stem().string() + "/" +
+                                   (near ? "near" : "uniform") + "/threads:" +
+                                   std::to_string(threads);
+          benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State& s) {
+            run(s, hand.file, object, near, threads);
+          })->UseRealTime()->MinTime(threads == 1 ? 1.0 : 2.0);
+        }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  registerAll();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -1,0 +1,559 @@
+#include "core/geometry/MeshDistanceField.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <string>
+#include <thread>
+#include <utility>
+
+#include "core/Errors.h"
+
+namespace evograsp {
+
+namespace {
+
+// Cell budgets. A fine cell costs 4 bytes of offset plus ~5-20 candidates of 16 bytes, so 1.5 M
+// cells keep the fine grid near 200 MB at worst; past that the cells are enlarged (uniformly, so
+// they stay cubes) instead of failing. The outer grid's default reach (700 mm at 8 mm) would need
+// ~7 M cells for a 120 mm object, far too slow to build and too big, so its cells grow to fit a
+// much smaller budget (about 29 mm cells for a 120 mm object): far from the mesh a cell's
+// candidate list grows only slowly with its size.
+constexpr std::size_t kMaxFineCells = 1'500'000;
+constexpr std::size_t kMaxCoarseCells = 150'000;
+// Dense meshes give long outer lists (the curvature of the mesh seen across a big cell); past
+// this the outer grid is dropped and far queries go to the tree, slower but exact.
+constexpr std::size_t kMaxCoarseBytes = 160u << 20;
+
+constexpr int kBvhLeafSize = 4;
+constexpr double kNormalScale = 32767.0;
+// Stored normals are off by at most 2.6e-5 per unit length of p - c once quantised; the bound
+// uses four times that.
+constexpr double kNormalSlack = 1e-4;
+// The median-split tree has depth ~log2(n / leaf); 64 levels cover any mesh that fits in memory.
+constexpr int kBvhStackSize = 128;
+
+double boxDistance2(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
+                    const Eigen::Vector3d& p) {
+  const Eigen::Vector3d d = (lo - p).cwiseMax(p - hi).cwiseMax(0.0);
+  return d.squaredNorm();
+}
+
+// Sine of the half-angle of the cone holding every direction from a ball (centre cs, radius rs)
+// to another ball (c, h); 1 when the balls overlap, i.e. no useful cone.
+double coneSine(const Eigen::Vector3d& cs, double rs, const Eigen::Vector3d& c, double h) {
+  const double d = (cs - c).norm();
+  const double r = rs + h;
+  return d > r ? r / d : 1.0;
+}
+
+}  // namespace
+
+bool MeshDistanceField::Grid::locate(const Eigen::Vector3d& p, std::size_t& index) const {
+  if (dims.x() == 0) return false;
+  const Eigen::Vector3d f = (p - origin) / cell;
+  // Compared as doubles first: casting an out-of-range or NaN double to int is undefined.
+  if (!(f.x() >= 0.0 && f.y() >= 0.0 && f.z() >= 0.0 && f.x() < dims.x() && f.y() < dims.y() &&
+        f.z() < dims.z()))
+    return false;
+  const auto ix = static_cast<std::size_t>(f.x());
+  const auto iy = static_cast<std::size_t>(f.y());
+  const auto iz = static_cast<std::size_t>(f.z());
+  index = ix + static_cast<std::size_t>(dims.x()) * (iy + static_cast<std::size_t>(dims.y()) * iz);
+  return true;
+}
+
+Eigen::Vector3d MeshDistanceField::Grid::centre(std::size_t index) const {
+  const auto nx = static_cast<std::size_t>(dims.x());
+  const auto ny = static_cast<std::size_t>(dims.y());
+  const Eigen::Vector3d i(static_cast<double>(index % nx), static_cast<double>((index / nx) % ny),
+                          static_cast<double>(index / (nx * ny)));
+  return origin + (i.array() + 0.5).matrix() * cell;
+}
+
+Aabb MeshDistanceField::Grid::bounds() const {
+  Aabb box;
+  if (dims.x() == 0) return box;
+  box.min = origin;
+  box.max = origin + dims.cast<double>() * cell;
+  return box;
+}
+
+MeshDistanceField::MeshDistanceField(const TriangleMesh& mesh, Options options) {
+  if (mesh.empty()) throw InvalidArgument("MeshDistanceField: the mesh has no triangles");
+  if (!(options.cell_mm > 0.0) || !(options.coarse_cell_mm > 0.0) ||
+      !std::isfinite(options.cell_mm) || !std::isfinite(options.coarse_cell_mm))
+    throw InvalidArgument("MeshDistanceField: cell sizes must be positive and finite");
+  if (!(options.margin_mm >= 0.0) || !(options.coarse_margin_mm >= 0.0) ||
+      !std::isfinite(options.margin_mm) || !std::isfinite(options.coarse_margin_mm))
+    throw InvalidArgument("MeshDistanceField: margins must be non-negative and finite");
+  if (mesh.triangles.size() > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
+    throw InvalidArgument("MeshDistanceField: too many triangles");
+
+  const auto vertex_count = static_cast<long>(mesh.vertices.size());
+  triangles_.reserve(mesh.triangles.size());
+  triangle_boxes_.reserve(mesh.triangles.size());
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const Eigen::Vector3i& tri = mesh.triangles[t];
+    for (int k = 0; k < 3; ++k)
+      if (tri[k] < 0 || tri[k] >= vertex_count)
+        throw InvalidArgument("MeshDistanceField: triangle " + std::to_string(t) +
+                              " uses a vertex index out of range");
+    Triangle copy{mesh.corner(t, 0), mesh.corner(t, 1), mesh.corner(t, 2)};
+    if (!copy.a.allFinite() || !copy.b.allFinite() || !copy.c.allFinite())
+      throw InvalidArgument("MeshDistanceField: triangle " + std::to_string(t) +
+                            " has a non-finite vertex");
+    Aabb box;
+    box.extend(copy.a);
+    box.extend(copy.b);
+    box.extend(copy.c);
+    mesh_bounds_.extend(box.min);
+    mesh_bounds_.extend(box.max);
+    triangles_.push_back(copy);
+    triangle_boxes_.push_back(box);
+  }
+  buildBvh();
+
+  const auto layout = [this](Grid& grid, double margin, double cell, std::size_t max_cells) {
+    const Eigen::Vector3d extent = mesh_bounds_.size() + Eigen::Vector3d::Constant(2.0 * margin);
+    const auto dimsFor = [&extent](double size) {
+      return Eigen::Vector3i(std::max(1, static_cast<int>(std::ceil(extent.x() / size))),
+                             std::max(1, static_cast<int>(std::ceil(extent.y() / size))),
+                             std::max(1, static_cast<int>(std::ceil(extent.z() / size))));
+    };
+    const auto count = [](const Eigen::Vector3i& d) {
+      return static_cast<double>(d.x()) * static_cast<double>(d.y()) * static_cast<double>(d.z());
+    };
+    Eigen::Vector3i dims = dimsFor(cell);
+    while (count(dims) > static_cast<double>(max_cells)) {
+      cell *= 1.001 * std::cbrt(count(dims) / static_cast<double>(max_cells));
+      dims = dimsFor(cell);
+    }
+    grid.cell = cell;
+    grid.dims = dims;
+    grid.half_diagonal = 0.5 * std::sqrt(3.0) * cell;
+    // Centred on the mesh so the rounding up of the cell count is shared by both sides.
+    grid.origin = mesh_bounds_.center() - 0.5 * dims.cast<double>() * cell;
+  };
+  layout(fine_, options.margin_mm, options.cell_mm, kMaxFineCells);
+  fillGrid(fine_, nullptr, false);
+  if (options.coarse_margin_mm > options.margin_mm) {
+    layout(coarse_, options.coarse_margin_mm, options.coarse_cell_mm, kMaxCoarseCells);
+    fillGrid(coarse_, &fine_, true);
+    if (coarse_.candidates.size() * sizeof(Candidate) > kMaxCoarseBytes) coarse_ = Grid{};
+  }
+}
+
+void MeshDistanceField::buildBvh() {
+  const int n = static_cast<int>(triangles_.size());
+  bvh_order_.resize(static_cast<std::size_t>(n));
+  std::iota(bvh_order_.begin(), bvh_order_.end(), 0);
+  std::vector<Eigen::Vector3d> centroids(static_cast<std::size_t>(n));
+  for (std::size_t t = 0; t < centroids.size(); ++t) centroids[t] = triangle_boxes_[t].center();
+  bvh_.reserve(static_cast<std::size_t>(2 * n / kBvhLeafSize + 2));
+
+  // Explicit stack of (node, first, count) so deep trees cannot overflow the call stack.
+  struct Task {
+    int node, first, count;
+  };
+  std::vector<Task> tasks;
+  bvh_.push_back(BvhNode{});
+  tasks.push_back({0, 0, n});
+  while (!tasks.empty()) {
+    const Task task = tasks.back();
+    tasks.pop_back();
+    Aabb box, centre_box;
+    for (int i = task.first; i < task.first + task.count; ++i) {
+      const auto t = static_cast<std::size_t>(bvh_order_[static_cast<std::size_t>(i)]);
+      box.extend(triangle_boxes_[t].min);
+      box.extend(triangle_boxes_[t].max);
+      centre_box.extend(centroids[t]);
+    }
+    BvhNode& node = bvh_[static_cast<std::size_t>(task.node)];
+    node.lo = box.min;
+    node.hi = box.max;
+    if (task.count <= kBvhLeafSize) {
+      node.first = task.first;
+      node.count = task.count;
+      continue;
+    }
+    int axis = 0;
+    centre_box.size().maxCoeff(&axis);
+    const int half = task.count / 2;
+    auto begin = bvh_order_.begin() + task.first;
+    std::nth_element(begin, begin + half, begin + task.count, [&](int l, int r) {
+      return centroids[static_cast<std::size_t>(l)][axis] <
+             centroids[static_cast<std::size_t>(r)][axis];
+    });
+    // Siblings are stored side by side, so an inner node only records its left child.
+    const int left = static_cast<int>(bvh_.size());
+    bvh_.push_back(BvhNode{});
+    bvh_.push_back(BvhNode{});
+    const int right = left + 1;
+    bvh_[static_cast<std::size_t>(task.node)].first = left;
+    bvh_[static_cast<std::size_t>(task.node)].count = 0;
+    tasks.push_back({right, task.first + half, task.count - half});
+    tasks.push_back({left, task.first, half});
+  }
+}
+
+double MeshDistanceField::triangleDistance2(int t, const Eigen::Vector3d& p,
+                                            Eigen::Vector3d& q) const {
+  const Triangle& tri = triangles_[static_cast<std::size_t>(t)];
+  q = closestPointOnTriangle(p, tri.a, tri.b, tri.c);
+  return (p - q).squaredNorm();
+}
+
+void MeshDistanceField::bvhNearest(const Eigen::Vector3d& p, double& best2,
+                                   int& best_triangle) const {
+  int stack[kBvhStackSize];
+  int top = 0;
+  stack[top++] = 0;
+  Eigen::Vector3d q;
+  while (top > 0) {
+    const BvhNode& node = bvh_[static_cast<std::size_t>(stack[--top])];
+    if (boxDistance2(node.lo, node.hi, p) >= best2 && best_triangle >= 0) continue;
+    if (node.count > 0) {
+      for (int i = node.first; i < node.first + node.count; ++i) {
+        const int t = bvh_order_[static_cast<std::size_t>(i)];
+        const double d2 = triangleDistance2(t, p, q);
+        if (d2 < best2 || (d2 == best2 && t < best_triangle) || best_triangle < 0) {
+          best2 = d2;
+          best_triangle = t;
+        }
+      }
+      continue;
+    }
+    const int left = node.first;
+    const int right = left + 1;
+    const double dl = boxDistance2(bvh_[static_cast<std::size_t>(left)].lo,
+                                   bvh_[static_cast<std::size_t>(left)].hi, p);
+    const double dr = boxDistance2(bvh_[static_cast<std::size_t>(right)].lo,
+                                   bvh_[static_cast<std::size_t>(right)].hi, p);
+    // Nearer child on top of the stack: it tightens best2 before the other is examined.
+    if (dl <= dr) {
+      stack[top++] = right;
+      stack[top++] = left;
+    } else {
+      stack[top++] = left;
+      stack[top++] = right;
+    }
+  }
+}
+
+void MeshDistanceField::bvhWithin(const Eigen::Vector3d& p, double radius,
+                                  std::vector<Near>& out) const {
+  out.clear();
+  const double r2 = radius * radius;
+  int stack[kBvhStackSize];
+  int top = 0;
+  stack[top++] = 0;
+  Eigen::Vector3d q;
+  while (top > 0) {
+    const int index = stack[--top];
+    const BvhNode& node = bvh_[static_cast<std::size_t>(index)];
+    if (boxDistance2(node.lo, node.hi, p) > r2) continue;
+    if (node.count > 0) {
+      for (int i = node.first; i < node.first + node.count; ++i) {
+        const int t = bvh_order_[static_cast<std::size_t>(i)];
+        const double d2 = triangleDistance2(t, p, q);
+        if (d2 <= r2) out.push_back(Near{t, std::sqrt(d2), q});
+      }
+      continue;
+    }
+    stack[top++] = node.first;
+    stack[top++] = node.first + 1;
+  }
+}
+
+void MeshDistanceField::gather(const Eigen::Vector3d& c, double half_side,
+                               const std::vector<Near>* source, bool refine, int& seed,
+                               std::vector<Near>& near) const {
+  // Slack for rounding: a query on a cell face may be assigned to either neighbour.
+  const double reach = half_side * (1.0 + 1e-9) + 1e-9;
+  const double h = std::sqrt(3.0) * reach;
+
+  double best2 = std::numeric_limits<double>::infinity();
+  int best = -1;
+  Eigen::Vector3d x;
+  if (source) {
+    near.clear();
+    for (const Near& e : *source) {
+      const double d2 = triangleDistance2(e.triangle, c, x);
+      near.push_back(Near{e.triangle, std::sqrt(d2), x});
+      if (d2 < best2) {
+        best2 = d2;
+        best = e.triangle;
+      }
+    }
+  } else {
+    if (seed >= 0) {
+      // The neighbour's nearest triangle is a tight starting bound: far from the mesh most of
+      // the tree's boxes then fall away at once.
+      best2 = triangleDistance2(seed, c, x);
+      best = seed;
+    }
+    bvhNearest(c, best2, best);
+    seed = best;
+  }
+  const double dstar = std::sqrt(best2);
+  const double eps = 1e-7 + 1e-9 * dstar;
+
+  // First cut, a ball around c: if triangle t is closest for some q in the cell and t_c is
+  // closest for c, then dist(c,t) - dist(c,t_c) <= the integral from q to c of the difference
+  // of the two distance gradients, <= |g_t - g_c| * h. Each gradient is a unit vector from the
+  // candidates towards the cell, so |g_t - g_c| <= 2 sin(alpha) for the cone of half-angle alpha
+  // holding those directions (2 when there is no cone: the classic "dist <= d* + 2h"). Far from
+  // the mesh the cone is narrow and the ball small.
+  double sine = coneSine(mesh_bounds_.center(), 0.5 * mesh_bounds_.size().norm(), c, h);
+  double limit = dstar + 2.0 * h * sine + eps;
+  if (source) {
+    near.erase(std::remove_if(near.begin(), near.end(),
+                              [limit](const Near& e) { return e.distance > limit; }),
+               near.end());
+  } else {
+    bvhWithin(c, limit, near);
+  }
+  for (int pass = 0; pass < 4 && near.size() > 1; ++pass) {
+    Aabb box;
+    for (const Near& e : near) {
+      box.extend(triangle_boxes_[static_cast<std::size_t>(e.triangle)].min);
+      box.extend(triangle_boxes_[static_cast<std::size_t>(e.triangle)].max);
+    }
+    const double narrower = coneSine(box.center(), 0.5 * box.size().norm(), c, h);
+    if (!(narrower < sine * 0.98)) break;
+    sine = narrower;
+    limit = dstar + 2.0 * h * sine + eps;
+    near.erase(std::remove_if(near.begin(), near.end(),
+                              [limit](const Near& e) { return e.distance > limit; }),
+               near.end());
+  }
+
+  // Second cut, per triangle. t lies behind its supporting plane at x_t (its closest point to
+  // c), so dist(q,t) >= d_t + n_t.(q - c) with n_t the unit vector from x_t to c. If t is
+  // closest at q, that lower bound is <= dist(q, t_c), i.e. dist(q,t_c) - n_t.(q - c) - d_t >= 0.
+  // The left side is convex in q, so its maximum over the cell is at a corner: when it is
+  // negative at all 8 corners, t is never closest anywhere in the cell.
+  Eigen::Vector3d corner_offset[8];
+  double corner_distance[8];
+  const Triangle& tc = triangles_[static_cast<std::size_t>(best)];
+  for (int k = 0; k < 8; ++k) {
+    corner_offset[k] =
+        Eigen::Vector3d(k & 1 ? reach : -reach, k & 2 ? reach : -reach, k & 4 ? reach : -reach);
+    const Eigen::Vector3d corner = c + corner_offset[k];
+    corner_distance[k] = (corner - closestPointOnTriangle(corner, tc.a, tc.b, tc.c)).norm();
+  }
+  const auto useless = [&](const Near& e) {
+    if (e.triangle == best || e.distance <= eps) return false;
+    const Eigen::Vector3d n = (c - e.point) / e.distance;
+    for (int k = 0; k < 8; ++k)
+      if (corner_distance[k] - n.dot(corner_offset[k]) - e.distance >= -eps) return false;
+    return true;
+  };
+  near.erase(std::remove_if(near.begin(), near.end(), useless), near.end());
+  if (!refine || near.size() < 2) return;
+
+  // Across a big outer cell the plane bound above misses the curvature of dist(q, t), so the
+  // same test on the 8 half-size sub-cubes (each with its own nearest triangle and planes) drops
+  // about half of what is left; a triangle stays if any sub-cube needs it.
+  const double sub = 0.5 * reach;
+  std::vector<unsigned char> needed(near.size(), 0);
+  std::vector<Near> at(near.size());
+  for (int s = 0; s < 8; ++s) {
+    const Eigen::Vector3d cs =
+        c + Eigen::Vector3d(s & 1 ? sub : -sub, s & 2 ? sub : -sub, s & 4 ? sub : -sub);
+    std::size_t nearest = 0;
+    for (std::size_t i = 0; i < near.size(); ++i) {
+      const double d2 = triangleDistance2(near[i].triangle, cs, x);
+      at[i] = Near{near[i].triangle, std::sqrt(d2), x};
+      if (at[i].distance < at[nearest].distance) nearest = i;
+    }
+    const Triangle& ts = triangles_[static_cast<std::size_t>(at[nearest].triangle)];
+    for (int k = 0; k < 8; ++k) {
+      corner_offset[k] =
+          Eigen::Vector3d(k & 1 ? sub : -sub, k & 2 ? sub : -sub, k & 4 ? sub : -sub);
+      const Eigen::Vector3d corner = cs + corner_offset[k];
+      corner_distance[k] = (corner - closestPointOnTriangle(corner, ts.a, ts.b, ts.c)).norm();
+    }
+    needed[nearest] = 1;
+    for (std::size_t i = 0; i < near.size(); ++i) {
+      if (needed[i]) continue;
+      if (at[i].distance <= eps) {
+        needed[i] = 1;
+        continue;
+      }
+      const Eigen::Vector3d n = (cs - at[i].point) / at[i].distance;
+      for (int k = 0; k < 8 && !needed[i]; ++k)
+        if (corner_distance[k] - n.dot(corner_offset[k]) - at[i].distance >= -eps) needed[i] = 1;
+    }
+  }
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < near.size(); ++i)
+    if (needed[i]) near[kept++] = near[i];
+  near.resize(kept);
+}
+
+void MeshDistanceField::fillGrid(Grid& grid, const Grid* inner, bool refine) const {
+  const std::size_t cells = grid.cellCount();
+  const Aabb inner_box = inner ? inner->bounds() : Aabb{};
+  const double half_side = 0.5 * grid.cell;
+  const auto insideInner = [&](const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+    return inner && (lo.array() >= inner_box.min.array()).all() &&
+           (hi.array() <= inner_box.max.array()).all();
+  };
+
+  // Cells are filled by blocks of 2x2x2: the block's own candidate list (computed like a cell's)
+  // holds every triangle that can be closest anywhere in it, so its cells need not search the
+  // tree again and test only that short list.
+  constexpr int kBlock = 2;
+  const Eigen::Vector3i blocks = (grid.dims.array() + (kBlock - 1)) / kBlock;
+  const std::size_t block_count = static_cast<std::size_t>(blocks.x()) *
+                                  static_cast<std::size_t>(blocks.y()) *
+                                  static_cast<std::size_t>(blocks.z());
+  struct BlockResult {
+    std::vector<std::size_t> cells;  // in the order their candidates follow
+    std::vector<Candidate> candidates;
+  };
+  std::vector<BlockResult> results(block_count);
+  std::vector<std::uint32_t> counts(cells, 0);
+  std::atomic<std::size_t> next{0};
+
+  const auto worker = [&]() {
+    std::vector<Near> block_near, near;
+    int seed = -1;
+    for (std::size_t b = next++; b < block_count; b = next++) {
+      const Eigen::Vector3i bi(static_cast<int>(b % static_cast<std::size_t>(blocks.x())),
+                               static_cast<int>((b / static_cast<std::size_t>(blocks.x())) %
+                                                static_cast<std::size_t>(blocks.y())),
+                               static_cast<int>(b / (static_cast<std::size_t>(blocks.x()) *
+                                                     static_cast<std::size_t>(blocks.y()))));
+      const Eigen::Vector3i first = bi * kBlock;
+      const Eigen::Vector3i last = (first.array() + kBlock).min(grid.dims.array());
+      const Eigen::Vector3d lo = grid.origin + first.cast<double>() * grid.cell;
+      const Eigen::Vector3d hi = grid.origin + last.cast<double>() * grid.cell;
+      if (insideInner(lo, hi)) continue;
+      // The block is taken as a cube around its centre, which also covers a clipped block.
+      gather(0.5 * (lo + hi), kBlock * half_side, nullptr, false, seed, block_near);
+
+      BlockResult& result = results[b];
+      for (int z = first.z(); z < last.z(); ++z)
+        for (int y = first.y(); y < last.y(); ++y)
+          for (int x = first.x(); x < last.x(); ++x) {
+            const std::size_t cell =
+                static_cast<std::size_t>(x) +
+                static_cast<std::size_t>(grid.dims.x()) *
+                    (static_cast<std::size_t>(y) +
+                     static_cast<std::size_t>(grid.dims.y()) * static_cast<std::size_t>(z));
+            const Eigen::Vector3d c = grid.centre(cell);
+            // Cells the inner grid answers entirely stay empty.
+            if (insideInner(c.array() - half_side, c.array() + half_side)) continue;
+            gather(c, half_side, &block_near, refine, seed, near);
+            std::sort(near.begin(), near.end(), [](const Near& l, const Near& r) {
+              return l.distance < r.distance ||
+                     (l.distance == r.distance && l.triangle < r.triangle);
+            });
+            const double eps = 1e-7 + 1e-9 * near.front().distance;
+            for (const Near& e : near) {
+              // Rounded down so it stays a lower bound after the narrowing to float.
+              const float lb =
+                  std::nextafter(static_cast<float>(std::max(0.0, e.distance - eps)), 0.0f);
+              Candidate candidate{e.triangle, std::max(0.0f, lb), {0, 0, 0}, 0};
+              // On the triangle there is no supporting direction: a zero normal and a zero
+              // bound make the query test it.
+              if (e.distance > eps) {
+                const Eigen::Vector3d n = (c - e.point) / e.distance;
+                for (int k = 0; k < 3; ++k)
+                  candidate.normal[k] = static_cast<std::int16_t>(std::lround(n[k] * kNormalScale));
+              } else {
+                candidate.lower_bound = 0.0f;
+              }
+              result.candidates.push_back(candidate);
+            }
+            result.cells.push_back(cell);
+            counts[cell] = static_cast<std::uint32_t>(near.size());
+          }
+    }
+  };
+
+  const unsigned threads = std::max(1u, std::min(8u, std::thread::hardware_concurrency()));
+  std::vector<std::thread> pool;
+  for (unsigned i = 1; i < threads; ++i) pool.emplace_back(worker);
+  worker();
+  for (auto& thread : pool) thread.join();
+
+  std::size_t total = 0;
+  for (const std::uint32_t count : counts) total += count;
+  if (total > std::numeric_limits<std::uint32_t>::max())
+    throw InvalidArgument("MeshDistanceField: too many candidates; use larger cells");
+  grid.offsets.assign(cells + 1, 0);
+  for (std::size_t cell = 0; cell < cells; ++cell)
+    grid.offsets[cell + 1] = grid.offsets[cell] + counts[cell];
+  grid.candidates.resize(total);
+  for (BlockResult& result : results) {
+    const Candidate* from = result.candidates.data();
+    for (const std::size_t cell : result.cells) {
+      std::copy(from, from + counts[cell], grid.candidates.begin() + grid.offsets[cell]);
+      from += counts[cell];
+    }
+    BlockResult().cells.swap(result.cells);
+    std::vector<Candidate>().swap(result.candidates);
+  }
+}
+
+ClosestPointResult MeshDistanceField::queryGrid(const Grid& grid, std::size_t cell,
+                                                const Eigen::Vector3d& p) const {
+  const Candidate* it = grid.candidates.data() + grid.offsets[cell];
+  const Candidate* const end = grid.candidates.data() + grid.offsets[cell + 1];
+  const Eigen::Vector3d delta = p - grid.centre(cell);
+  const double r = delta.norm();
+  const Eigen::Vector3d scaled = delta / kNormalScale;
+  const double slack = kNormalSlack * r;
+  double best2 = std::numeric_limits<double>::infinity();
+  int best = -1;
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
+  Eigen::Vector3d q;
+  for (; it != end; ++it) {
+    // dist(p, t) >= dist(c, t) - |p - c|, and the list is sorted by dist(c, t).
+    const double d = static_cast<double>(it->lower_bound);
+    if (d > r && (d - r) * (d - r) > best2) break;
+    // The tighter, per-triangle bound from the supporting plane.
+    const double lb = d + it->normal[0] * scaled.x() + it->normal[1] * scaled.y() +
+                      it->normal[2] * scaled.z() - slack;
+    if (lb > 0.0 && lb * lb > best2) continue;
+    const double d2 = triangleDistance2(it->triangle, p, q);
+    if (d2 < best2 || (d2 == best2 && it->triangle < best)) {
+      best2 = d2;
+      best = it->triangle;
+      point = q;
+    }
+  }
+  return {point, std::sqrt(best2), best};
+}
+
+ClosestPointResult MeshDistanceField::closest(const Eigen::Vector3d& p_O) const {
+  std::size_t cell = 0;
+  if (fine_.locate(p_O, cell)) return queryGrid(fine_, cell, p_O);
+  if (coarse_.locate(p_O, cell) && coarse_.offsets[cell + 1] > coarse_.offsets[cell])
+    return queryGrid(coarse_, cell, p_O);
+  if (!p_O.allFinite()) throw InvalidArgument("MeshDistanceField: non-finite query point");
+  double best2 = std::numeric_limits<double>::infinity();
+  int best = -1;
+  bvhNearest(p_O, best2, best);
+  Eigen::Vector3d q;
+  triangleDistance2(best, p_O, q);
+  return {q, std::sqrt(best2), best};
+}
+
+std::size_t MeshDistanceField::memoryBytes() const {
+  const auto grid = [](const Grid& g) {
+    return g.offsets.capacity() * sizeof(std::uint32_t) +
+           g.candidates.capacity() * sizeof(Candidate);
+  };
+  return sizeof(*this) + triangles_.capacity() * sizeof(Triangle) +
+         triangle_boxes_.capacity() * sizeof(Aabb) + bvh_order_.capacity() * sizeof(int) +
+         bvh_.capacity() * sizeof(BvhNode) + grid(fine_) + grid(coarse_);
+}
+
+}  // namespace evograsp

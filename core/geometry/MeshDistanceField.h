@@ -1,0 +1,114 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "core/geometry/ClosestPoint.h"
+#include "core/geometry/TriangleMesh.h"
+
+namespace evograsp {
+
+// Outside the class so its default member initialisers can serve as a default argument.
+struct MeshDistanceFieldOptions {
+  double cell_mm = 2;             // fine grid cell edge
+  double margin_mm = 20;          // fine grid reach beyond the mesh bounds
+  double coarse_cell_mm = 8;      // outer grid cell edge (enlarged to fit its cell budget)
+  double coarse_margin_mm = 700;  // outer grid reach beyond the mesh bounds
+};
+
+// Exact closest point on a triangle mesh, precomputed for repeated queries (the contact energy
+// asks for it hundreds of thousands of times per second). Unlike a sampled distance grid, every
+// answer equals closestPointBruteForce up to floating-point ties: each grid cell keeps the
+// triangles that can be closest to some point of the cell, sorted by distance from the cell
+// centre, and a query tests them until the next lower bound exceeds its best. Queries beyond both
+// grids use an AABB tree. Immutable after construction, so concurrent queries are safe; queries
+// never allocate.
+class MeshDistanceField {
+ public:
+  using Options = MeshDistanceFieldOptions;
+
+  // Throws InvalidArgument on an empty mesh, bad vertex indices, non-finite vertices,
+  // non-positive cell sizes or negative margins.
+  explicit MeshDistanceField(const TriangleMesh& mesh, Options options = {});
+
+  ClosestPointResult closest(const Eigen::Vector3d& p_O) const;
+  double distance(const Eigen::Vector3d& p_O) const { return closest(p_O).distance; }
+
+  std::size_t memoryBytes() const;
+
+  // The cell sizes actually used (larger than requested when a grid would not fit its budget).
+  // The outer grid is absent (cell 0, invalid bounds) when coarse_margin_mm <= margin_mm or when
+  // its lists would pass their memory budget; far queries then use the tree.
+  double fineCellMm() const { return fine_.cell; }
+  double coarseCellMm() const { return coarse_.cell; }
+  Aabb fineBounds() const { return fine_.bounds(); }
+  Aabb coarseBounds() const { return coarse_.bounds(); }
+  std::size_t fineCandidateCount() const { return fine_.candidates.size(); }
+  std::size_t coarseCandidateCount() const { return coarse_.candidates.size(); }
+
+ private:
+  struct Triangle {
+    Eigen::Vector3d a, b, c;
+  };
+  struct BvhNode {
+    Eigen::Vector3d lo = Eigen::Vector3d::Zero(), hi = Eigen::Vector3d::Zero();
+    int first = 0;  // leaf: first index into bvh_order_; inner: left child (right is next)
+    int count = 0;  // triangles in a leaf, 0 for an inner node
+  };
+  // 16 bytes: the triangle, its distance d from the cell centre (rounded down) and the unit
+  // vector n from its closest point to the centre, so that d + n.(p - c) bounds dist(p, t) from
+  // below and most candidates are dismissed without the full point-triangle test.
+  struct Candidate {
+    std::int32_t triangle;
+    float lower_bound;
+    std::int16_t normal[3];  // n * kNormalScale
+    std::int16_t unused;
+  };
+  struct Grid {
+    Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+    double cell = 0;
+    double half_diagonal = 0;
+    Eigen::Vector3i dims = Eigen::Vector3i::Zero();
+    std::vector<std::uint32_t> offsets;  // cells + 1 entries into candidates
+    std::vector<Candidate> candidates;
+
+    std::size_t cellCount() const {
+      return static_cast<std::size_t>(dims.x()) * static_cast<std::size_t>(dims.y()) *
+             static_cast<std::size_t>(dims.z());
+    }
+    bool locate(const Eigen::Vector3d& p, std::size_t& index) const;
+    Eigen::Vector3d centre(std::size_t index) const;
+    Aabb bounds() const;
+  };
+
+  void buildBvh();
+  void fillGrid(Grid& grid, const Grid* inner, bool refine) const;
+  struct Near {
+    int triangle;
+    double distance;
+    Eigen::Vector3d point;  // closest point of the triangle
+  };
+  // The triangles that can be closest to some point of the cube of half side `half_side` around
+  // c, searched in `source` (a superset for that cube) or, when null, in the whole mesh.
+  // `refine` repeats the final test on the 8 half-size sub-cubes.
+  void gather(const Eigen::Vector3d& c, double half_side, const std::vector<Near>* source,
+              bool refine, int& seed, std::vector<Near>& near) const;
+  double triangleDistance2(int t, const Eigen::Vector3d& p, Eigen::Vector3d& q) const;
+  // Exact nearest triangle through the tree; best2/best_triangle carry an initial bound.
+  void bvhNearest(const Eigen::Vector3d& p, double& best2, int& best_triangle) const;
+  // Every triangle within distance `radius` of p, with its distance.
+  void bvhWithin(const Eigen::Vector3d& p, double radius, std::vector<Near>& out) const;
+  ClosestPointResult queryGrid(const Grid& grid, std::size_t cell, const Eigen::Vector3d& p) const;
+
+  std::vector<Triangle> triangles_;
+  std::vector<Aabb> triangle_boxes_;
+  std::vector<int> bvh_order_;
+  std::vector<BvhNode> bvh_;
+  Aabb mesh_bounds_;
+  Grid fine_;
+  Grid coarse_;
+};
+
+}  // namespace evograsp

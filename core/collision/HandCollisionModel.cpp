@@ -16,13 +16,13 @@ constexpr double kCullSlackMm = 1e-6;
 
 HandCollisionModel::HandCollisionModel(const HandModel& hand, const TriangleMesh& object_mesh,
                                        HandCollisionOptions options)
-    : object_(object_mesh) {
+    : object_(object_mesh), object_bins_(object_mesh) {
   if (hand.linkCount() > 64)
     throw InvalidArgument(hand.source_file + ": hands with more than 64 links are not supported");
   links_.reserve(hand.links.size());
   for (const Link& link : hand.links) {
-    LinkData data{CollisionMesh(link.mesh), boundingSphere(link.mesh),
-                  coverWithSpheres(link.mesh, options.cover_radius_mm), link.collides};
+    LinkData data{CollisionMesh(link.mesh), SurfaceSphereTree(link.mesh), boundingSphere(link.mesh),
+                  link.collides};
     links_.push_back(std::move(data));
   }
 
@@ -53,27 +53,22 @@ HandCollisionModel::HandCollisionModel(const HandModel& hand, const TriangleMesh
 
 bool HandCollisionModel::linkHitsObject(int link, const Eigen::Isometry3d& X_OL,
                                         const MeshDistanceField* field,
-                                        CollisionScratch& scratch) const {
+                                        HandCollisionScratch& scratch) const {
   const LinkData& data = links_[static_cast<std::size_t>(link)];
   if (!data.collides) return false;
   if (field) {
     // An unsigned surface distance larger than a sphere's radius proves the sphere's part of the
     // link surface meets no object triangle.
-    if (field->distance(X_OL * data.bound.center) > data.bound.radius + kCullSlackMm) return false;
-    bool all_clear = true;
-    for (const Sphere& s : data.cover) {
-      if (field->distance(X_OL * s.center) <= s.radius + kCullSlackMm) {
-        all_clear = false;
-        break;
-      }
-    }
-    if (all_clear) return false;
+    if (field->distanceLowerBound(X_OL * data.bound.center) > data.bound.radius + kCullSlackMm)
+      return false;
+    return data.tree.touches(X_OL, *field, object_bins_, scratch.sphere_tree);
   }
-  return meshesCollide(data.mesh, X_OL, object_, Eigen::Isometry3d::Identity(), scratch);
+  return meshesCollide(data.mesh, X_OL, object_, Eigen::Isometry3d::Identity(),
+                       scratch.tree_walk);
 }
 
 bool HandCollisionModel::linksCollide(int a, int b, const std::vector<Eigen::Isometry3d>& X_HL,
-                                      CollisionScratch& scratch) const {
+                                      HandCollisionScratch& scratch) const {
   const LinkData& da = links_[static_cast<std::size_t>(a)];
   const LinkData& db = links_[static_cast<std::size_t>(b)];
   const Eigen::Isometry3d& Xa = X_HL[static_cast<std::size_t>(a)];
@@ -81,12 +76,12 @@ bool HandCollisionModel::linksCollide(int a, int b, const std::vector<Eigen::Iso
   const Eigen::Vector3d ca = Xa * da.bound.center, cb = Xb * db.bound.center;
   const double reach = da.bound.radius + db.bound.radius + kCullSlackMm;
   if ((ca - cb).squaredNorm() > reach * reach) return false;
-  return meshesCollide(da.mesh, Xa, db.mesh, Xb, scratch);
+  return meshesCollide(da.mesh, Xa, db.mesh, Xb, scratch.tree_walk);
 }
 
 bool HandCollisionModel::legal(const Eigen::Isometry3d& X_OH,
                                const std::vector<Eigen::Isometry3d>& X_HL,
-                               const MeshDistanceField& field, CollisionScratch& scratch) const {
+                               const MeshDistanceField& field, HandCollisionScratch& scratch) const {
   // Object first: in a converged population most illegal states touch the object.
   for (std::size_t l = 0; l < links_.size(); ++l)
     if (linkHitsObject(static_cast<int>(l), X_OH * X_HL[l], &field, scratch)) return false;
@@ -97,7 +92,7 @@ bool HandCollisionModel::legal(const Eigen::Isometry3d& X_OH,
 
 CollisionReport HandCollisionModel::report(const Eigen::Isometry3d& X_OH,
                                            const std::vector<Eigen::Isometry3d>& X_HL,
-                                           CollisionScratch& scratch) const {
+                                           HandCollisionScratch& scratch) const {
   CollisionReport r;
   for (std::size_t l = 0; l < links_.size(); ++l)
     if (linkHitsObject(static_cast<int>(l), X_OH * X_HL[l], nullptr, scratch))

@@ -8,6 +8,7 @@
 
 #include "core/collision/MeshCollision.h"
 #include "core/collision/SphereCover.h"
+#include "core/collision/SurfaceSphereTree.h"
 #include "core/geometry/MeshDistanceField.h"
 #include "core/model/HandModel.h"
 
@@ -20,6 +21,12 @@ struct HandCollisionOptions {
   // Link pairs closer than this in the loaded posture never collide (GraspIt!'s contact
   // threshold): they touch by design, like a knuckle and its palm socket.
   double contact_threshold_mm = 0.2;
+};
+
+// One thread's buffers for HandCollisionModel queries.
+struct HandCollisionScratch {
+  CollisionScratch tree_walk;
+  SphereTreeScratch sphere_tree;
 };
 
 // Which links interpenetrate something, for reports. Bit l of each mask is link l.
@@ -47,16 +54,17 @@ class HandCollisionModel {
   // True when no link interpenetrates the object or another link. X_OH is the hand in the
   // object frame, X_HL the link poses in the hand frame. `field` is the object's distance field.
   bool legal(const Eigen::Isometry3d& X_OH, const std::vector<Eigen::Isometry3d>& X_HL,
-             const MeshDistanceField& field, CollisionScratch& scratch) const;
+             const MeshDistanceField& field, HandCollisionScratch& scratch) const;
 
   // Same test, but visits every pair and says which collide.
   CollisionReport report(const Eigen::Isometry3d& X_OH, const std::vector<Eigen::Isometry3d>& X_HL,
-                         CollisionScratch& scratch) const;
+                         HandCollisionScratch& scratch) const;
 
+  // With a field: the sphere-tree test; without: the bounding-volume tree walk (the reference).
   bool linkHitsObject(int link, const Eigen::Isometry3d& X_OL, const MeshDistanceField* field,
-                      CollisionScratch& scratch) const;
+                      HandCollisionScratch& scratch) const;
   bool linksCollide(int a, int b, const std::vector<Eigen::Isometry3d>& X_HL,
-                    CollisionScratch& scratch) const;
+                    HandCollisionScratch& scratch) const;
 
   const std::vector<std::pair<int, int>>& selfPairs() const { return self_pairs_; }
   const CollisionMesh& objectMesh() const { return object_; }
@@ -69,12 +77,13 @@ class HandCollisionModel {
  private:
   struct LinkData {
     CollisionMesh mesh;
-    Sphere bound;               // link frame
-    std::vector<Sphere> cover;  // link frame
+    SurfaceSphereTree tree;
+    Sphere bound;  // link frame
     bool collides = true;
   };
   std::vector<LinkData> links_;
   CollisionMesh object_;
+  TriangleBins object_bins_;
   std::vector<std::pair<int, int>> self_pairs_;
 };
 

@@ -3,7 +3,7 @@
 #include <Eigen/Geometry>
 #include <vector>
 
-#include "core/collision/MeshCollision.h"
+#include "core/collision/HandCollisionModel.h"
 #include "core/evaluation/GraspProblem.h"
 #include "core/kinematics/HandState.h"
 
@@ -25,7 +25,7 @@ struct EvaluationScratch {
 
   HandState hand;
   Eigen::VectorXd dofs;
-  CollisionScratch collision;
+  HandCollisionScratch collision;
 };
 
 // State (thesis chromosome) → hand pose and DOFs → legality → Q_pre.

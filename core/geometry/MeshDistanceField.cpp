@@ -532,6 +532,45 @@ ClosestPointResult MeshDistanceField::queryGrid(const Grid& grid, std::size_t ce
   return {point, std::sqrt(best2), best};
 }
 
+double MeshDistanceField::distanceLowerBound(const Eigen::Vector3d& p_O) const {
+  std::size_t cell = 0;
+  for (const Grid* grid : {&fine_, &coarse_}) {
+    if (!grid->locate(p_O, cell)) continue;
+    const std::uint32_t first = grid->offsets[cell];
+    if (grid->offsets[cell + 1] == first) continue;  // answered by the inner grid
+    // Lists are sorted by the (rounded-down) distance from the cell centre, so the first entry
+    // is the centre's distance to the mesh.
+    const double centre = static_cast<double>(grid->candidates[first].lower_bound);
+    return std::max(0.0, centre - (p_O - grid->centre(cell)).norm());
+  }
+  return std::sqrt(boxDistance2(mesh_bounds_.min, mesh_bounds_.max, p_O));
+}
+
+void MeshDistanceField::trianglesNear(const Eigen::Vector3d& p_O, double radius,
+                                      std::vector<int>& out) const {
+  out.clear();
+  const double r2 = radius * radius;
+  int stack[kBvhStackSize];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const BvhNode& node = bvh_[static_cast<std::size_t>(stack[--top])];
+    if (boxDistance2(node.lo, node.hi, p_O) > r2) continue;
+    if (node.count > 0) {
+      for (int i = node.first; i < node.first + node.count; ++i) {
+        const int t = bvh_order_[static_cast<std::size_t>(i)];
+        const Aabb& box = triangle_boxes_[static_cast<std::size_t>(t)];
+        if (boxDistance2(box.min, box.max, p_O) > r2) continue;
+        Eigen::Vector3d q;
+        if (triangleDistance2(t, p_O, q) <= r2) out.push_back(t);
+      }
+      continue;
+    }
+    stack[top++] = node.first;
+    stack[top++] = node.first + 1;
+  }
+}
+
 ClosestPointResult MeshDistanceField::closest(const Eigen::Vector3d& p_O) const {
   std::size_t cell = 0;
   if (fine_.locate(p_O, cell)) return queryGrid(fine_, cell, p_O);

@@ -38,6 +38,19 @@ class MeshDistanceField {
 
   std::size_t memoryBytes() const;
 
+  // A lower bound of distance(p_O) in O(1) inside the grids (the cell centre's exact distance
+  // minus the offset to it), and the distance to the mesh bounds outside them. For culling.
+  double distanceLowerBound(const Eigen::Vector3d& p_O) const;
+
+  // Fills `out` with every triangle within distance `radius` of p_O (exact point-triangle
+  // distance). `out` is cleared first; no allocation once its capacity suffices.
+  void trianglesNear(const Eigen::Vector3d& p_O, double radius, std::vector<int>& out) const;
+
+  const Eigen::Vector3d& corner(int triangle, int k) const {
+    const Triangle& t = triangles_[static_cast<std::size_t>(triangle)];
+    return k == 0 ? t.a : k == 1 ? t.b : t.c;
+  }
+
   // The cell sizes actually used (larger than requested when a grid would not fit its budget).
   // The outer grid is absent (cell 0, invalid bounds) when coarse_margin_mm <= margin_mm or when
   // its lists would pass their memory budget; far queries then use the tree.

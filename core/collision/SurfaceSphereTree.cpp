@@ -1,0 +1,149 @@
+#include "core/collision/SurfaceSphereTree.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <numeric>
+
+#include "core/collision/MeshCollision.h"
+#include "core/collision/SphereCover.h"
+
+namespace evograsp {
+
+namespace {
+constexpr int kLeafSize = 2;
+constexpr int kStackSize = 128;
+// Rounding in the pose product must not skip a pair that exactly touches.
+constexpr double kSlackMm = 1e-7;
+}  // namespace
+
+namespace {
+// Splits at the midpoint of the longest edge until every edge is short enough.
+void appendSplit(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
+                 double max_edge2, int depth, std::vector<Eigen::Vector3d>& out) {
+  const double ab = (b - a).squaredNorm(), bc = (c - b).squaredNorm(), ca = (a - c).squaredNorm();
+  const double longest = std::max({ab, bc, ca});
+  if (longest <= max_edge2 || depth >= 24) {
+    out.insert(out.end(), {a, b, c});
+    return;
+  }
+  if (longest == ab) {
+    const Eigen::Vector3d m = 0.5 * (a + b);
+    appendSplit(a, m, c, max_edge2, depth + 1, out);
+    appendSplit(m, b, c, max_edge2, depth + 1, out);
+  } else if (longest == bc) {
+    const Eigen::Vector3d m = 0.5 * (b + c);
+    appendSplit(a, b, m, max_edge2, depth + 1, out);
+    appendSplit(a, m, c, max_edge2, depth + 1, out);
+  } else {
+    const Eigen::Vector3d m = 0.5 * (c + a);
+    appendSplit(a, b, m, max_edge2, depth + 1, out);
+    appendSplit(m, b, c, max_edge2, depth + 1, out);
+  }
+}
+}  // namespace
+
+SurfaceSphereTree::SurfaceSphereTree(const TriangleMesh& mesh, double max_edge_mm) {
+  requireValidMesh(mesh, "SurfaceSphereTree");
+  const double max_edge2 = max_edge_mm > 0 ? max_edge_mm * max_edge_mm : INFINITY;
+  for (std::size_t t = 0; t < mesh.triangleCount(); ++t)
+    appendSplit(mesh.corner(t, 0), mesh.corner(t, 1), mesh.corner(t, 2), max_edge2, 0, corners_);
+  const std::size_t n = corners_.size() / 3;
+  std::vector<Eigen::Vector3d> centroids(n);
+  for (std::size_t t = 0; t < n; ++t)
+    centroids[t] = (corners_[3 * t] + corners_[3 * t + 1] + corners_[3 * t + 2]) / 3.0;
+  nodes_.reserve(2 * n);
+  build(0, static_cast<int>(n), centroids);
+}
+
+// Sorts triangles [begin, end) in place (corners_ and centroids together) and returns the node.
+int SurfaceSphereTree::build(int begin, int end, std::vector<Eigen::Vector3d>& centroids) {
+  Aabb box;
+  for (int t = begin; t < end; ++t)
+    for (int k = 0; k < 3; ++k) box.extend(corners_[static_cast<std::size_t>(3 * t + k)]);
+  Node node{box.center(), 0.0, begin, end - begin};
+  for (int t = begin; t < end; ++t)
+    for (int k = 0; k < 3; ++k)
+      node.radius =
+          std::max(node.radius, (corners_[static_cast<std::size_t>(3 * t + k)] - node.center).norm());
+  node.radius = node.radius * (1.0 + 1e-12) + kSlackMm;
+  const int index = static_cast<int>(nodes_.size());
+  nodes_.push_back(node);
+  if (end - begin <= kLeafSize) {
+    nodes_[static_cast<std::size_t>(index)].first = begin;
+    nodes_[static_cast<std::size_t>(index)].count = end - begin;
+    return index;
+  }
+  // Median split of the centroids along the longest side.
+  Aabb cbox;
+  for (int t = begin; t < end; ++t) cbox.extend(centroids[static_cast<std::size_t>(t)]);
+  int axis = 0;
+  cbox.size().maxCoeff(&axis);
+  std::vector<int> order(static_cast<std::size_t>(end - begin));
+  std::iota(order.begin(), order.end(), begin);
+  const auto mid = order.begin() + (end - begin) / 2;
+  std::nth_element(order.begin(), mid, order.end(), [&](int a, int b) {
+    return centroids[static_cast<std::size_t>(a)][axis] < centroids[static_cast<std::size_t>(b)][axis];
+  });
+  std::vector<Eigen::Vector3d> corners(order.size() * 3), cents(order.size());
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    const auto t = static_cast<std::size_t>(order[i]);
+    for (std::size_t k = 0; k < 3; ++k) corners[3 * i + k] = corners_[3 * t + k];
+    cents[i] = centroids[t];
+  }
+  std::copy(corners.begin(), corners.end(), corners_.begin() + 3 * begin);
+  std::copy(cents.begin(), cents.end(), centroids.begin() + begin);
+  const int split = begin + (end - begin) / 2;
+  nodes_[static_cast<std::size_t>(index)].count = 0;
+  const int left = static_cast<int>(nodes_.size());
+  build(begin, split, centroids);
+  const int right = build(split, end, centroids);
+  nodes_[static_cast<std::size_t>(index)].first = left;
+  nodes_[static_cast<std::size_t>(index)].count = -right;  // inner: -(right child index)
+  return index;
+}
+
+bool SurfaceSphereTree::touches(const Eigen::Isometry3d& X_OM, const MeshDistanceField& field,
+                                const TriangleBins& bins, SphereTreeScratch& scratch) const {
+  if (scratch.tested.size() != bins.triangleCount()) {
+    scratch.tested.assign(bins.triangleCount(), 0);
+    scratch.epoch = 0;
+  }
+  int stack[kStackSize];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Node& node = nodes_[static_cast<std::size_t>(stack[--top])];
+    if (field.distanceLowerBound(X_OM * node.center) > node.radius) continue;
+    if (node.count > 0) {
+      for (int t = node.first; t < node.first + node.count; ++t) {
+        const Eigen::Vector3d p0 = X_OM * corners_[static_cast<std::size_t>(3 * t)];
+        const Eigen::Vector3d p1 = X_OM * corners_[static_cast<std::size_t>(3 * t + 1)];
+        const Eigen::Vector3d p2 = X_OM * corners_[static_cast<std::size_t>(3 * t + 2)];
+        const Eigen::Vector3d lo = p0.cwiseMin(p1).cwiseMin(p2).array() - kSlackMm;
+        const Eigen::Vector3d hi = p0.cwiseMax(p1).cwiseMax(p2).array() + kSlackMm;
+        if (++scratch.epoch == 0) {  // wrapped: forget every stamp
+          std::fill(scratch.tested.begin(), scratch.tested.end(), 0);
+          scratch.epoch = 1;
+        }
+        const std::uint32_t epoch = scratch.epoch;
+        const bool clear = bins.forEachNear(lo, hi, [&](int o) {
+          std::uint32_t& stamp = scratch.tested[static_cast<std::size_t>(o)];
+          if (stamp == epoch) return true;
+          stamp = epoch;
+          return !trianglesIntersect(p0, p1, p2, bins.corner(o, 0), bins.corner(o, 1),
+                                     bins.corner(o, 2));
+        });
+        if (!clear) return true;
+      }
+      continue;
+    }
+    // The median split bounds the depth by log2(triangles) + 1, far below the stack size.
+    assert(top + 2 <= kStackSize);
+    stack[top++] = -node.count;  // right
+    stack[top++] = node.first;   // left, visited first
+  }
+  return false;
+}
+
+}  // namespace evograsp

@@ -10,5 +10,6 @@ namespace evograsp::cli {
 // bad input, UsageError for bad arguments) and main reports them on stderr.
 nlohmann::json runInfo(const CommandLine& args);
 nlohmann::json runEnergy(const CommandLine& args);
+nlohmann::json runPlan(const CommandLine& args);
 
 }  // namespace evograsp::cli

@@ -15,13 +15,18 @@ const char* kUsage =
     "file)\n"
     "  energy --hand H --object O (--state \"v...\" | --pose \"tx ty tz qw qx qy qz\" --dofs \"d...\")\n"
     "         [--contacts]                      legality and contact energy Q_pre of one hand "
-    "placement\n";
+    "placement\n"
+    "  plan --hand H --object O [--planner ga|sa|random] [--population N] [--generations G]\n"
+    "       [--steps S] [--evaluations E] [--time-limit SEC] [--pc P] [--pm P] [--alpha A]\n"
+    "       [--sampling 1..6] [--mutation repeat|truncate] [--k-sigma K] [--seed S]\n"
+    "       [--threads T] [--energy contact|final] [--random lecuyer|xoshiro]\n"
+    "       [--range NAME=MIN:MAX,...] [--target-energy E] [--best-size K] [--out FILE]\n";
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace evograsp::cli;
   using Runner = nlohmann::json (*)(const CommandLine&);
-  const std::map<std::string, Runner> commands = {{"info", &runInfo}, {"energy", &runEnergy}};
+  const std::map<std::string, Runner> commands = {{"info", &runInfo}, {"energy", &runEnergy}, {"plan", &runPlan}};
   try {
     const CommandLine args(argc, argv);
     if (args.command().empty() || args.command() == "help" || args.flag("help")) {

@@ -1,0 +1,144 @@
+// evograsp-cli energy and plan as scripts use them.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "support/TempDir.h"
+#include "support/TestPaths.h"
+
+namespace evograsp {
+namespace {
+
+using test::cliPath;
+using test::runCommand;
+
+std::string barrettGlass() {
+  const auto m = test::sharedModelsDir();
+  return " --hand " + (m / "robots/Barrett/Barrett.xml").string() + " --object " +
+         (m / "objects/glass.xml").string();
+}
+
+const char* kPose =
+    " --pose '40.81822471 19.44539112 -29.52911126 0.5614527621 -0.3419140934 -0.2970556966 "
+    "0.6925485267' --dofs '3.141592654 1.199224785 1.199224785 1.199224785'";
+
+TEST(CliEnergy, ReproducesGraspItsEnergyForItsBestState) {
+  EVOGRASP_REQUIRE_SHARED_MODELS();
+  const auto r = runCommand(cliPath().string() + " energy" + barrettGlass() + kPose);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j["legal"].get<bool>());
+  EXPECT_NEAR(j["energy"].get<double>(), 11.86151367, 0.01 * 11.86);
+  EXPECT_TRUE(j["colliding_links"].empty());
+  EXPECT_EQ(j["state"].size(), 8u);
+  // The state it reports maps back to the same placement and energy.
+  std::string state;
+  for (const auto& v : j["state"]) state += std::to_string(v.get<double>()) + " ";
+  const auto again = runCommand(cliPath().string() + " energy" + barrettGlass() + " --state '" + state + "'");
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  const auto k = nlohmann::json::parse(again.out);
+  EXPECT_NEAR(k["pose"]["t_mm"][0].get<double>(), 40.81822471, 1e-3);
+}
+
+TEST(CliEnergy, HandThroughTheGlassListsCollidingLinks) {
+  EVOGRASP_REQUIRE_SHARED_MODELS();
+  const auto r = runCommand(cliPath().string() + " energy" + barrettGlass() +
+                            " --pose '0 0 0 1 0 0 0' --dofs '0 0 0 0'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_FALSE(j["legal"].get<bool>());
+  EXPECT_TRUE(j["energy"].is_null());
+  EXPECT_FALSE(j["colliding_links"].empty());
+}
+
+TEST(CliEnergy, BadInputIsRefusedWithAReason) {
+  EVOGRASP_REQUIRE_SHARED_MODELS();
+  struct Case {
+    std::string args, says;
+  } cases[] = {
+      {" --state '1 2 3'", "expected 8"},
+      {" --state '0 0 0 nan 0 0 0 0'", "theta"},
+      {" --state '0 0 400 0 0 1 0 0'", "Tz"},
+      {" --pose '0 0 0 2 0 0 0' --dofs '0 0 0 0'", "not a unit quaternion"},
+      {" --pose '0 0 0 1 0 0' --dofs '0 0 0 0'", "7 values"},
+      {" --pose '0 0 0 1 0 0 0' --dofs '0 0 0'", "4 values"},
+      {" --pose '0 0 0 1 0 0 0' --dofs '0 9 0 0'", "outside its range"},
+  };
+  for (const Case& c : cases) {
+    const auto r = runCommand(cliPath().string() + " energy" + barrettGlass() + c.args);
+    EXPECT_EQ(r.exit_code, 1) << c.args;
+    EXPECT_NE(r.err.find(c.says), std::string::npos) << c.args << ": " << r.err;
+    EXPECT_TRUE(r.out.empty());
+  }
+  // Close to unit: normalised silently.
+  const auto ok = runCommand(cliPath().string() + " energy" + barrettGlass() +
+                             " --pose '0 0 500 1.0002 0 0 0' --dofs '0 0 0 0'");
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+}
+
+TEST(CliPlan, SmallRunsReportTheContractFields) {
+  EVOGRASP_REQUIRE_SHARED_MODELS();
+  test::TempDir dir;
+  for (const std::string planner : {"ga", "sa", "random"}) {
+    const auto out = dir.path() / (planner + ".json");
+    const std::string limits = planner == "ga" ? " --generations 20 --population 20"
+                               : planner == "sa" ? " --steps 32000"
+                                                 : " --evaluations 1000";
+    const auto r = runCommand(cliPath().string() + " plan --planner " + planner + barrettGlass() +
+                              limits + " --seed 3 --out " + out.string());
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    for (const char* field : {"planner", "parameters", "seed", "evaluations", "illegal_repeats",
+                              "seconds", "best", "curves"})
+      EXPECT_TRUE(j.contains(field)) << planner << " lacks " << field;
+    EXPECT_EQ(j["planner"], planner);
+    ASSERT_FALSE(j["best"].empty());
+    for (const char* field : {"energy", "state", "pose", "dofs"})
+      EXPECT_TRUE(j["best"][0].contains(field)) << field;
+    for (const char* curve : {"best", "online", "offline", "evaluations"})
+      EXPECT_FALSE(j["curves"][curve].empty()) << curve;
+    std::ifstream written(out);
+    EXPECT_EQ(nlohmann::json::parse(written)["best"], j["best"]);
+    // The best state's energy is what `energy` says for its pose and DOFs.
+    std::string pose, dofs;
+    for (const auto& v : j["best"][0]["pose"]["t_mm"]) pose += std::to_string(v.get<double>()) + " ";
+    for (const auto& v : j["best"][0]["pose"]["q_wxyz"]) pose += std::to_string(v.get<double>()) + " ";
+    std::ostringstream d;
+    d.precision(17);
+    for (const auto& v : j["best"][0]["dofs"]) d << v.get<double>() << " ";
+    const auto e = runCommand(cliPath().string() + " energy" + barrettGlass() + " --pose '" + pose +
+                              "' --dofs '" + d.str() + "'");
+    ASSERT_EQ(e.exit_code, 0) << e.err;
+    EXPECT_NEAR(nlohmann::json::parse(e.out)["energy"].get<double>(),
+                j["best"][0]["energy"].get<double>(), 1e-3 * j["best"][0]["energy"].get<double>() + 1e-3);
+  }
+}
+
+TEST(CliPlan, ThreadCountDoesNotChangeTheResult) {
+  EVOGRASP_REQUIRE_SHARED_MODELS();
+  std::string best[3];
+  for (int t : {1, 2}) {
+    const auto r = runCommand(cliPath().string() + " plan" + barrettGlass() +
+                              " --generations 15 --population 30 --seed 9 --threads " + std::to_string(t));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    best[t] = nlohmann::json::parse(r.out)["best"].dump();
+  }
+  EXPECT_EQ(best[1], best[2]);
+}
+
+TEST(CliPlan, ImpossibleParametersAreRefused) {
+  EVOGRASP_REQUIRE_SHARED_MODELS();
+  const char* bad[] = {" --pc 1.5", " --pm -0.1", " --population 7", " --sampling 9",
+                       " --mutation clip", " --alpha -1", " --planner hill", " --range Tz=5:5",
+                       " --range Q=0:1", " --k-sigma 0"};
+  for (const char* b : bad) {
+    const auto r = runCommand(cliPath().string() + " plan" + barrettGlass() + " --generations 2" + b);
+    EXPECT_NE(r.exit_code, 0) << b;
+    EXPECT_FALSE(r.err.empty()) << b;
+    EXPECT_TRUE(r.out.empty()) << b;
+  }
+}
+
+}  // namespace
+}  // namespace evograsp

@@ -31,18 +31,32 @@ find_package(fcl REQUIRED)
 find_package(Qhull REQUIRED)
 find_package(tinyxml2 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(ZLIB REQUIRED)
 
 # Where the project's own built-in hands and objects live in the source tree, and where
 # GraspIt!'s shared models sit beside the checkout (tests only; never copied in).
 set(EVOGRASP_RESOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/resources")
 get_filename_component(EVOGRASP_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" ABSOLUTE)
 
-add_subdirectory(core)
-add_subdirectory(app)
-
 if(EVOGRASP_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
+endif()
+
+add_subdirectory(core)
+# render (Coin scene graphs, OSMesa offscreen) and ui (Qt) are optional layers above core.
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt")
+  add_subdirectory(render)
+endif()
+option(EVOGRASP_BUILD_GUI "Build the Qt application" ON)
+if(EVOGRASP_BUILD_GUI AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/ui/CMakeLists.txt")
+  add_subdirectory(ui)
+endif()
+add_subdirectory(app)
+
+if(EVOGRASP_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 if(EVOGRASP_BUILD_BENCHMARKS)
@@ -51,3 +65,16 @@ if(EVOGRASP_BUILD_BENCHMARKS)
 endif()
 
 add_subdirectory(packaging)
+
+# tests/ links evograsp_core only; the render tests also need the scene builders and, to draw
+# headless, OSMesa linked directly with the glXGetProcAddress forwarder exported (as for
+# evograsp-cli in app/CMakeLists.txt). The CLI render test decodes PNGs with zlib.
+foreach(render_test GraspScene_test PngWriter_test OffscreenRenderer_test)
+  if(TARGET ${render_test})
+    target_link_libraries(${render_test} PRIVATE PkgConfig::OSMESA evograsp_render ZLIB::ZLIB)
+    set_target_properties(${render_test} PROPERTIES ENABLE_EXPORTS ON)
+  endif()
+endforeach()
+if(TARGET CliRender_test)
+  target_link_libraries(CliRender_test PRIVATE ZLIB::ZLIB)
+endif()

@@ -5,3 +5,20 @@ target_link_libraries(evograsp-cli PRIVATE evograsp_core evograsp_warnings
                       nlohmann_json::nlohmann_json)
 target_precompile_headers(evograsp-cli PRIVATE <nlohmann/json.hpp> <Eigen/Core> <Eigen/Geometry>)
 install(TARGETS evograsp-cli RUNTIME DESTINATION bin)
+
+# Headless rendering (evograsp-cli render). OSMesa comes first and directly, ahead of the
+# libOpenGL that Coin drags in, or its GL entry points lose and rendering crashes; the exported
+# glXGetProcAddress forwarder (render/OsMesaContext.cpp) keeps Coin's extension look-ups on
+# OSMesa too.
+target_link_libraries(evograsp-cli PRIVATE PkgConfig::OSMESA evograsp_render)
+set_target_properties(evograsp-cli PROPERTIES ENABLE_EXPORTS ON)
+
+# evograsp: the desktop application (Qt5 + SoQt), only when the ui layer is in the tree.
+if(TARGET evograsp_ui)
+  add_executable(evograsp gui/main.cpp)
+  target_link_libraries(evograsp PRIVATE evograsp_ui evograsp_warnings)
+  # evograsp_render also carries the OSMesa offscreen path for the CLI; the GUI renders through
+  # GLX and must not load libOSMesa (it breaks libGL), so unused libraries are dropped.
+  target_link_options(evograsp PRIVATE "LINKER:--as-needed")
+  install(TARGETS evograsp RUNTIME DESTINATION bin)
+endif()

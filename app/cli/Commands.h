@@ -11,5 +11,7 @@ namespace evograsp::cli {
 nlohmann::json runInfo(const CommandLine& args);
 nlohmann::json runEnergy(const CommandLine& args);
 nlohmann::json runPlan(const CommandLine& args);
+nlohmann::json runQuality(const CommandLine& args);
+nlohmann::json runRender(const CommandLine& args);
 
 }  // namespace evograsp::cli

@@ -6,6 +6,7 @@
 #include "app/cli/Commands.h"
 #include "app/cli/ProblemArgs.h"
 #include "core/Errors.h"
+#include "core/grasp/FinalGrasp.h"
 #include "core/planners/AnnealingPlanner.h"
 #include "core/planners/GeneticPlanner.h"
 #include "core/planners/RandomPlanner.h"
@@ -87,8 +88,6 @@ nlohmann::json runPlan(const CommandLine& args) {
   const std::string energy = args.get("energy").value_or("contact");
   if (energy != "contact" && energy != "final")
     throw UsageError{"--energy must be contact or final, got '" + energy + "'"};
-  if (energy == "final")
-    throw InvalidArgument("--energy final needs the final-grasp quality, which is not built yet");
   const std::string random_name = args.get("random").value_or("lecuyer");
   if (random_name != "lecuyer" && random_name != "xoshiro")
     throw UsageError{"--random must be lecuyer or xoshiro, got '" + random_name + "'"};
@@ -114,7 +113,10 @@ nlohmann::json runPlan(const CommandLine& args) {
   const auto problem = loadProblem(args);
   SearchSpace space = problem->space();
   if (const auto ranges = args.get("range")) applyRanges(*ranges, space);
-  ContactEnergyObjective objective(*problem);
+  ContactEnergyObjective contact_objective(*problem);
+  FinalGraspObjective final_objective(*problem);
+  Objective& objective = energy == "final" ? static_cast<Objective&>(final_objective)
+                                           : static_cast<Objective&>(contact_objective);
   const double radius = problem->object().max_radius;
 
   nlohmann::json parameters;

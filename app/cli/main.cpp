@@ -20,13 +20,19 @@ const char* kUsage =
     "       [--steps S] [--evaluations E] [--time-limit SEC] [--pc P] [--pm P] [--alpha A]\n"
     "       [--sampling 1..6] [--mutation repeat|truncate] [--k-sigma K] [--seed S]\n"
     "       [--threads T] [--energy contact|final] [--random lecuyer|xoshiro]\n"
-    "       [--range NAME=MIN:MAX,...] [--target-energy E] [--best-size K] [--out FILE]\n";
+    "       [--range NAME=MIN:MAX,...] [--target-energy E] [--best-size K] [--out FILE]\n"
+    "  quality --hand H --object O (--pose \"...\" --dofs \"...\" | --state \"...\")\n"
+    "       [--no-approach] [--no-close] [--approach-mm D] [--point-contacts]\n"
+    "                                           final grasp: approach, close, contacts, eps, nu\n"
+    "  render --hand H --object O [--pose \"tx ty tz qw qx qy qz\" --dofs \"d...\" | --state \"v...\" |\n"
+    "         --session PLAN.json] --out FILE.png [--size WxH] [--label TEXT] [--virtual-contacts]\n"
+    "                                           draw a hand placement to a PNG, no display needed\n";
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace evograsp::cli;
   using Runner = nlohmann::json (*)(const CommandLine&);
-  const std::map<std::string, Runner> commands = {{"info", &runInfo}, {"energy", &runEnergy}, {"plan", &runPlan}};
+  const std::map<std::string, Runner> commands = {{"info", &runInfo}, {"energy", &runEnergy}, {"plan", &runPlan}, {"quality", &runQuality}, {"render", &runRender}};
   try {
     const CommandLine args(argc, argv);
     if (args.command().empty() || args.command() == "help" || args.flag("help")) {

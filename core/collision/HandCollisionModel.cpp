@@ -12,6 +12,14 @@ namespace {
 // Bodies farther apart than their bounding radii cannot share a point; the small slack keeps
 // rounding in the transforms from skipping a pair that exactly touches.
 constexpr double kCullSlackMm = 1e-6;
+// Self-collision targets are small meshes tested at short range: a modest grid keeps their
+// build to milliseconds and their memory to a few MB, and beyond its margin the bound falls back
+// to the distance to the mesh box.
+constexpr double kLinkFieldCellMm = 4.0;
+constexpr double kLinkFieldMarginMm = 4.0;
+constexpr double kLinkBinCellMm = 3.0;
+constexpr std::size_t kGridTargetRatio = 2;
+constexpr std::size_t kFineSplitRatio = 4;
 }  // namespace
 
 HandCollisionModel::HandCollisionModel(const HandModel& hand, const TriangleMesh& object_mesh,
@@ -21,8 +29,12 @@ HandCollisionModel::HandCollisionModel(const HandModel& hand, const TriangleMesh
     throw InvalidArgument(hand.source_file + ": hands with more than 64 links are not supported");
   links_.reserve(hand.links.size());
   for (const Link& link : hand.links) {
-    LinkData data{CollisionMesh(link.mesh), SurfaceSphereTree(link.mesh), boundingSphere(link.mesh),
-                  link.collides};
+    LinkData data{CollisionMesh(link.mesh),
+                  SurfaceSphereTree(link.mesh),
+                  boundingSphere(link.mesh),
+                  link.collides,
+                  nullptr,
+                  nullptr};
     links_.push_back(std::move(data));
   }
 
@@ -49,6 +61,35 @@ HandCollisionModel::HandCollisionModel(const HandModel& hand, const TriangleMesh
       self_pairs_.emplace_back(a, b);
     }
   }
+
+  // The larger mesh is the target: its grids are searched, the smaller one's tree is walked.
+  // That pays off for finely meshed links and when the target is much larger (a palm against a
+  // finger link). Coarse meshes of long triangles (Barrett's links: ~60 pieces per triangle
+  // once split for the tree) of similar size are faster with the tree walk.
+  for (const auto& [a, b] : self_pairs_) {
+    const bool a_larger = linkMesh(a).triangleCount() >= linkMesh(b).triangleCount();
+    const PairPlan plan{a_larger ? a : b, a_larger ? b : a};
+    pair_plans_.push_back(plan);
+    const LinkData& probe = links_[static_cast<std::size_t>(plan.probe)];
+    const bool fine_probe =
+        probe.tree.leafTriangleCount() < kFineSplitRatio * linkMesh(plan.probe).triangleCount();
+    const bool larger_target = linkMesh(plan.target).triangleCount() >=
+                               kGridTargetRatio * linkMesh(plan.probe).triangleCount();
+    if (!fine_probe && !larger_target) {
+      pair_plans_.back().target = -1;
+      continue;
+    }
+    LinkData& target = links_[static_cast<std::size_t>(plan.target)];
+    if (!target.field) {
+      const TriangleMesh& mesh = hand.links[static_cast<std::size_t>(plan.target)].mesh;
+      MeshDistanceFieldOptions field_options;
+      field_options.cell_mm = kLinkFieldCellMm;
+      field_options.margin_mm = kLinkFieldMarginMm;
+      field_options.coarse_margin_mm = 0;  // no outer grid
+      target.field = std::make_unique<const MeshDistanceField>(mesh, field_options);
+      target.bins = std::make_unique<const TriangleBins>(mesh, kLinkBinCellMm);
+    }
+  }
 }
 
 bool HandCollisionModel::linkHitsObject(int link, const Eigen::Isometry3d& X_OL,
@@ -63,8 +104,7 @@ bool HandCollisionModel::linkHitsObject(int link, const Eigen::Isometry3d& X_OL,
       return false;
     return data.tree.touches(X_OL, *field, object_bins_, scratch.sphere_tree);
   }
-  return meshesCollide(data.mesh, X_OL, object_, Eigen::Isometry3d::Identity(),
-                       scratch.tree_walk);
+  return meshesCollide(data.mesh, X_OL, object_, Eigen::Isometry3d::Identity(), scratch.tree_walk);
 }
 
 bool HandCollisionModel::linksCollide(int a, int b, const std::vector<Eigen::Isometry3d>& X_HL,
@@ -79,14 +119,32 @@ bool HandCollisionModel::linksCollide(int a, int b, const std::vector<Eigen::Iso
   return meshesCollide(da.mesh, Xa, db.mesh, Xb, scratch.tree_walk);
 }
 
+bool HandCollisionModel::selfPairTouches(std::size_t pair,
+                                         const std::vector<Eigen::Isometry3d>& X_HL,
+                                         HandCollisionScratch& scratch) const {
+  const PairPlan& plan = pair_plans_[pair];
+  if (plan.target < 0)
+    return linksCollide(self_pairs_[pair].first, self_pairs_[pair].second, X_HL, scratch);
+  const LinkData& target = links_[static_cast<std::size_t>(plan.target)];
+  const LinkData& probe = links_[static_cast<std::size_t>(plan.probe)];
+  const Eigen::Isometry3d& Xt = X_HL[static_cast<std::size_t>(plan.target)];
+  const Eigen::Isometry3d& Xp = X_HL[static_cast<std::size_t>(plan.probe)];
+  const Eigen::Vector3d ct = Xt * target.bound.center, cp = Xp * probe.bound.center;
+  const double reach = target.bound.radius + probe.bound.radius + kCullSlackMm;
+  if ((ct - cp).squaredNorm() > reach * reach) return false;
+  return probe.tree.touches(Xt.inverse(Eigen::Isometry) * Xp, *target.field, *target.bins,
+                            scratch.sphere_tree);
+}
+
 bool HandCollisionModel::legal(const Eigen::Isometry3d& X_OH,
                                const std::vector<Eigen::Isometry3d>& X_HL,
-                               const MeshDistanceField& field, HandCollisionScratch& scratch) const {
+                               const MeshDistanceField& field,
+                               HandCollisionScratch& scratch) const {
   // Object first: in a converged population most illegal states touch the object.
   for (std::size_t l = 0; l < links_.size(); ++l)
     if (linkHitsObject(static_cast<int>(l), X_OH * X_HL[l], &field, scratch)) return false;
-  for (const auto& [a, b] : self_pairs_)
-    if (linksCollide(a, b, X_HL, scratch)) return false;
+  for (std::size_t pair = 0; pair < pair_plans_.size(); ++pair)
+    if (selfPairTouches(pair, X_HL, scratch)) return false;
   return true;
 }
 

@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -44,8 +45,10 @@ struct CollisionReport {
 // each thread brings its own CollisionScratch.
 //
 // Legality is exact in FCL's sense (a triangle of one body intersects a triangle of the other).
-// The culling only skips a pair when a distance bound proves no triangle pair can meet, so its
-// answers are FCL's answers.
+// The culling only skips a pair when a distance bound or a slab certificate proves no triangle
+// pair can meet, so its answers are FCL's answers. Self pairs whose larger link is finely meshed
+// or much larger than the other are tested like the object (the smaller link's sphere tree
+// against the larger link's own distance bounds and slab bins); the rest use the tree walk.
 class HandCollisionModel {
  public:
   HandCollisionModel(const HandModel& hand, const TriangleMesh& object_mesh,
@@ -63,8 +66,13 @@ class HandCollisionModel {
   // With a field: the sphere-tree test; without: the bounding-volume tree walk (the reference).
   bool linkHitsObject(int link, const Eigen::Isometry3d& X_OL, const MeshDistanceField* field,
                       HandCollisionScratch& scratch) const;
+  // The bounding-volume tree walk of a self-collision pair (the reference, used by report()).
   bool linksCollide(int a, int b, const std::vector<Eigen::Isometry3d>& X_HL,
                     HandCollisionScratch& scratch) const;
+  // The same answer for self_pairs()[pair] through the culled path legal() uses: one link's
+  // sphere tree against the other link's distance bounds and slab bins.
+  bool selfPairTouches(std::size_t pair, const std::vector<Eigen::Isometry3d>& X_HL,
+                       HandCollisionScratch& scratch) const;
 
   const std::vector<std::pair<int, int>>& selfPairs() const { return self_pairs_; }
   const CollisionMesh& objectMesh() const { return object_; }
@@ -73,6 +81,13 @@ class HandCollisionModel {
   }
   bool linkCollides(int link) const { return links_[static_cast<std::size_t>(link)].collides; }
   const Sphere& linkBound(int link) const { return links_[static_cast<std::size_t>(link)].bound; }
+  const SurfaceSphereTree& linkTree(int link) const {
+    return links_[static_cast<std::size_t>(link)].tree;
+  }
+  const TriangleBins& objectBins() const { return object_bins_; }
+  // A lower bound of the gap between a link at X_OL and the object (0 when they may touch).
+  double linkDistanceLowerBound(int link, const Eigen::Isometry3d& X_OL,
+                                const MeshDistanceField& field) const;
 
  private:
   struct LinkData {
@@ -80,8 +95,15 @@ class HandCollisionModel {
     SurfaceSphereTree tree;
     Sphere bound;  // link frame
     bool collides = true;
+    // Built only for links that are the target side of some self pair.
+    std::unique_ptr<const MeshDistanceField> field;
+    std::unique_ptr<const TriangleBins> bins;
+  };
+  struct PairPlan {
+    int target, probe;  // probe's tree is walked against target's field and bins
   };
   std::vector<LinkData> links_;
+  std::vector<PairPlan> pair_plans_;  // parallel to self_pairs_
   CollisionMesh object_;
   TriangleBins object_bins_;
   std::vector<std::pair<int, int>> self_pairs_;

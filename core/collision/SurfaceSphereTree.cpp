@@ -5,6 +5,8 @@
 #include <cmath>
 #include <numeric>
 
+#include <Eigen/Eigenvalues>
+
 #include "core/collision/MeshCollision.h"
 #include "core/collision/SphereCover.h"
 
@@ -15,6 +17,8 @@ constexpr int kLeafSize = 2;
 constexpr int kStackSize = 128;
 // Rounding in the pose product must not skip a pair that exactly touches.
 constexpr double kSlackMm = 1e-7;
+// A box spanning more cells than this is cheaper to split than to check against every slab.
+constexpr int kMaxBoxCells = 27;
 }  // namespace
 
 namespace {
@@ -53,6 +57,7 @@ SurfaceSphereTree::SurfaceSphereTree(const TriangleMesh& mesh, double max_edge_m
   for (std::size_t t = 0; t < n; ++t)
     centroids[t] = (corners_[3 * t] + corners_[3 * t + 1] + corners_[3 * t + 2]) / 3.0;
   nodes_.reserve(2 * n);
+  boxes_.reserve(2 * n);
   build(0, static_cast<int>(n), centroids);
 }
 
@@ -62,13 +67,37 @@ int SurfaceSphereTree::build(int begin, int end, std::vector<Eigen::Vector3d>& c
   for (int t = begin; t < end; ++t)
     for (int k = 0; k < 3; ++k) box.extend(corners_[static_cast<std::size_t>(3 * t + k)]);
   Node node{box.center(), 0.0, begin, end - begin};
+  Box obb;
   for (int t = begin; t < end; ++t)
     for (int k = 0; k < 3; ++k)
-      node.radius =
-          std::max(node.radius, (corners_[static_cast<std::size_t>(3 * t + k)] - node.center).norm());
+      node.radius = std::max(node.radius,
+                             (corners_[static_cast<std::size_t>(3 * t + k)] - node.center).norm());
   node.radius = node.radius * (1.0 + 1e-12) + kSlackMm;
+  {
+    Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+    for (int i = 3 * begin; i < 3 * end; ++i) {
+      const Eigen::Vector3d d = corners_[static_cast<std::size_t>(i)] - node.center;
+      covariance += d * d.transpose();
+    }
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
+    Eigen::Matrix3d axes = solver.eigenvectors();
+    // Re-orthonormalised so that centre + axes * s describes exactly the box the extents bound.
+    axes.col(0).normalize();
+    axes.col(1) = (axes.col(1) - axes.col(0).dot(axes.col(1)) * axes.col(0)).normalized();
+    axes.col(2) = axes.col(0).cross(axes.col(1));
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = -lo;
+    for (int i = 3 * begin; i < 3 * end; ++i) {
+      const Eigen::Vector3d s = axes.transpose() * corners_[static_cast<std::size_t>(i)];
+      lo = lo.cwiseMin(s);
+      hi = hi.cwiseMax(s);
+    }
+    obb.axes = axes;
+    obb.center = axes * (0.5 * (lo + hi));
+    obb.half = (0.5 * (hi - lo)).array() * (1.0 + 1e-12) + kSlackMm;
+  }
   const int index = static_cast<int>(nodes_.size());
   nodes_.push_back(node);
+  boxes_.push_back(obb);
   if (end - begin <= kLeafSize) {
     nodes_[static_cast<std::size_t>(index)].first = begin;
     nodes_[static_cast<std::size_t>(index)].count = end - begin;
@@ -83,7 +112,8 @@ int SurfaceSphereTree::build(int begin, int end, std::vector<Eigen::Vector3d>& c
   std::iota(order.begin(), order.end(), begin);
   const auto mid = order.begin() + (end - begin) / 2;
   std::nth_element(order.begin(), mid, order.end(), [&](int a, int b) {
-    return centroids[static_cast<std::size_t>(a)][axis] < centroids[static_cast<std::size_t>(b)][axis];
+    return centroids[static_cast<std::size_t>(a)][axis] <
+           centroids[static_cast<std::size_t>(b)][axis];
   });
   std::vector<Eigen::Vector3d> corners(order.size() * 3), cents(order.size());
   for (std::size_t i = 0; i < order.size(); ++i) {
@@ -105,7 +135,9 @@ int SurfaceSphereTree::build(int begin, int end, std::vector<Eigen::Vector3d>& c
 
 bool SurfaceSphereTree::touches(const Eigen::Isometry3d& X_OM, const MeshDistanceField& field,
                                 const TriangleBins& bins, SphereTreeScratch& scratch) const {
-  if (scratch.tested.size() != bins.triangleCount()) {
+  // Sized for the largest mesh met so far and shared by all of them: stamps only ever compare
+  // equal to the current epoch, which no earlier query used.
+  if (scratch.tested.size() < bins.triangleCount()) {
     scratch.tested.assign(bins.triangleCount(), 0);
     scratch.epoch = 0;
   }
@@ -113,21 +145,23 @@ bool SurfaceSphereTree::touches(const Eigen::Isometry3d& X_OM, const MeshDistanc
   int top = 0;
   stack[top++] = 0;
   while (top > 0) {
-    const Node& node = nodes_[static_cast<std::size_t>(stack[--top])];
+    const auto index = static_cast<std::size_t>(stack[--top]);
+    const Node& node = nodes_[index];
     if (field.distanceLowerBound(X_OM * node.center) > node.radius) continue;
+    const Box& box = boxes_[index];
+    if (bins.boxClear(X_OM * box.center, X_OM.linear() * box.axes, box.half, kMaxBoxCells))
+      continue;
     if (node.count > 0) {
       for (int t = node.first; t < node.first + node.count; ++t) {
         const Eigen::Vector3d p0 = X_OM * corners_[static_cast<std::size_t>(3 * t)];
         const Eigen::Vector3d p1 = X_OM * corners_[static_cast<std::size_t>(3 * t + 1)];
         const Eigen::Vector3d p2 = X_OM * corners_[static_cast<std::size_t>(3 * t + 2)];
-        const Eigen::Vector3d lo = p0.cwiseMin(p1).cwiseMin(p2).array() - kSlackMm;
-        const Eigen::Vector3d hi = p0.cwiseMax(p1).cwiseMax(p2).array() + kSlackMm;
         if (++scratch.epoch == 0) {  // wrapped: forget every stamp
           std::fill(scratch.tested.begin(), scratch.tested.end(), 0);
           scratch.epoch = 1;
         }
         const std::uint32_t epoch = scratch.epoch;
-        const bool clear = bins.forEachNear(lo, hi, [&](int o) {
+        const bool clear = bins.forEachTouchable(p0, p1, p2, kSlackMm, [&](int o) {
           std::uint32_t& stamp = scratch.tested[static_cast<std::size_t>(o)];
           if (stamp == epoch) return true;
           stamp = epoch;

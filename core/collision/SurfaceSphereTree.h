@@ -12,16 +12,19 @@ namespace evograsp {
 
 // Per-thread buffers of SurfaceSphereTree queries; reused so queries do not allocate.
 struct SphereTreeScratch {
-  // Per object triangle, the query epoch in which it was last tested: a triangle listed in
-  // several cells is tested once per link triangle.
+  // Per target triangle, the query epoch in which it was last tested: a triangle listed in
+  // several cells is tested once per link triangle. Shared by every target mesh (sized for the
+  // largest), so it is allocated once per scratch.
   std::vector<std::uint32_t> tested;
   std::uint32_t epoch = 0;
 };
 
-// A binary tree of bounding spheres over one mesh's triangles, for the exact link-versus-object
-// test against an object's distance field. A subtree is skipped when the field proves the
-// object surface is farther than the subtree's sphere; at the leaves each remaining triangle is
-// tested exactly against the object triangles within its reach. The answer is the brute-force
+// A binary tree of bounding spheres (and oriented boxes) over one mesh's triangles, for the
+// exact link-versus-object test against an object's distance field. A subtree is skipped when
+// the field proves the object surface is farther than the subtree's sphere, or when its box lies
+// strictly on one side of the object's planar slab in every bin cell it overlaps (a link lying
+// nearly flush on the surface); at the leaves each remaining triangle is tested exactly against
+// the object triangles its slabs cannot rule out. The answer is the brute-force
 // one — "does some triangle pair intersect (touching counts)" — which is FCL's collide answer,
 // but near contact it costs a few descents instead of a walk along the whole contact region.
 class SurfaceSphereTree {
@@ -39,6 +42,33 @@ class SurfaceSphereTree {
   std::size_t nodeCount() const { return nodes_.size(); }
   std::size_t leafTriangleCount() const { return corners_.size() / 3; }
 
+  // A lower bound of the distance between this mesh (posed by X_OM) and the field's surface:
+  // 0 when they may touch. Used to take certified-safe steps when moving a link.
+  double distanceLowerBound(const Eigen::Isometry3d& X_OM, const MeshDistanceField& field) const;
+
+  // Calls f(p0, p1, p2) with the posed corners of every (split) triangle that may come within
+  // `margin` of the field's surface; the others are provably farther. For contact finding.
+  template <typename F>
+  void forEachTriangleNear(const Eigen::Isometry3d& X_OM, const MeshDistanceField& field,
+                           double margin, F&& f) const {
+    int stack[128];
+    int top = 0;
+    stack[top++] = 0;
+    while (top > 0) {
+      const Node& node = nodes_[static_cast<std::size_t>(stack[--top])];
+      if (field.distanceLowerBound(X_OM * node.center) > node.radius + margin) continue;
+      if (node.count > 0) {
+        for (int t = node.first; t < node.first + node.count; ++t)
+          f(X_OM * corners_[static_cast<std::size_t>(3 * t)],
+            X_OM * corners_[static_cast<std::size_t>(3 * t + 1)],
+            X_OM * corners_[static_cast<std::size_t>(3 * t + 2)]);
+        continue;
+      }
+      stack[top++] = -node.count;
+      stack[top++] = node.first;
+    }
+  }
+
  private:
   struct Node {
     Eigen::Vector3d center;
@@ -46,10 +76,19 @@ class SurfaceSphereTree {
     int first;  // leaf: first triangle (corners_ index / 3); inner: left child
     int count;  // leaf: triangle count (> 0); inner: minus the right child's index
   };
+  // A tight oriented box of a node's triangles (principal axes): flat patches give thin boxes,
+  // which clear a nearly flush object surface where the sphere cannot. Kept apart from the
+  // nodes, as only nodes that the sphere test fails to cull read it.
+  struct Box {
+    Eigen::Matrix3d axes;
+    Eigen::Vector3d center;
+    Eigen::Vector3d half;
+  };
   int build(int begin, int end, std::vector<Eigen::Vector3d>& centroids);
 
   std::vector<Eigen::Vector3d> corners_;  // 3 per triangle, in tree order
   std::vector<Node> nodes_;
+  std::vector<Box> boxes_;  // parallel to nodes_
 };
 
 }  // namespace evograsp

@@ -1,5 +1,7 @@
 #include "core/energy/ContactEnergy.h"
 
+#include <algorithm>
+
 namespace evograsp {
 
 ContactTerm contactTerm(const Eigen::Vector3d& point_O, const Eigen::Vector3d& normal_O,
@@ -20,15 +22,29 @@ ContactTerm contactTerm(const Eigen::Vector3d& point_O, const Eigen::Vector3d& n
 double contactEnergy(const std::vector<VirtualContact>& contacts, const Eigen::Isometry3d& X_OH,
                      const std::vector<Eigen::Isometry3d>& X_HL, const MeshDistanceField& field) {
   if (contacts.empty()) return 0.0;
+  // In batches, so that the distance field's cache misses for all contacts of a batch are in
+  // flight together (see MeshDistanceField::prefetch); the arithmetic is the same per contact
+  // and in the same order, so the sum is unchanged.
+  constexpr std::size_t kBatch = 32;
+  Eigen::Vector3d points[kBatch], normals[kBatch];
   double sum = 0.0;
-  for (const VirtualContact& c : contacts) {
-    const Eigen::Isometry3d X_OL = X_OH * X_HL[static_cast<std::size_t>(c.link)];
-    const Eigen::Vector3d p = X_OL * c.p_L;
-    const Eigen::Vector3d n = X_OL.linear() * c.n_L;
-    const Eigen::Vector3d delta = field.closest(p).point - p;
-    const double distance = delta.norm();
-    const double alignment = distance > 0.0 ? n.dot(delta) / distance : 0.0;
-    sum += distance + kContactAlignmentWeight * (1.0 - alignment);
+  for (std::size_t begin = 0; begin < contacts.size(); begin += kBatch) {
+    const std::size_t count = std::min(kBatch, contacts.size() - begin);
+    for (std::size_t i = 0; i < count; ++i) {
+      const VirtualContact& c = contacts[begin + i];
+      const Eigen::Isometry3d X_OL = X_OH * X_HL[static_cast<std::size_t>(c.link)];
+      points[i] = X_OL * c.p_L;
+      normals[i] = X_OL.linear() * c.n_L;
+      field.prefetch(points[i], 0);
+    }
+    for (std::size_t i = 0; i < count; ++i) field.prefetch(points[i], 1);
+    for (std::size_t i = 0; i < count; ++i) {
+      const Eigen::Vector3d& p = points[i];
+      const Eigen::Vector3d delta = field.closest(p).point - p;
+      const double distance = delta.norm();
+      const double alignment = distance > 0.0 ? normals[i].dot(delta) / distance : 0.0;
+      sum += distance + kContactAlignmentWeight * (1.0 - alignment);
+    }
   }
   return sum / static_cast<double>(contacts.size());
 }

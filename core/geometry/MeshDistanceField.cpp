@@ -134,6 +134,7 @@ MeshDistanceField::MeshDistanceField(const TriangleMesh& mesh, Options options) 
     grid.cell = cell;
     grid.dims = dims;
     grid.half_diagonal = 0.5 * std::sqrt(3.0) * cell;
+    grid.inv_cell = 1.0 / cell;
     // Centred on the mesh so the rounding up of the cell count is shared by both sides.
     grid.origin = mesh_bounds_.center() - 0.5 * dims.cast<double>() * cell;
   };
@@ -500,6 +501,23 @@ void MeshDistanceField::fillGrid(Grid& grid, const Grid* inner, bool refine) con
     BlockResult().cells.swap(result.cells);
     std::vector<Candidate>().swap(result.candidates);
   }
+  // Lists are sorted by the (rounded-down) distance from the cell centre, so the first entry is
+  // the centre's distance to the mesh.
+  grid.bricks = (grid.dims.array() + 3) / 4;
+  grid.centre_distance.assign(64 * static_cast<std::size_t>(grid.bricks.prod()), 0);
+  for (int z = 0; z < grid.dims.z(); ++z)
+    for (int y = 0; y < grid.dims.y(); ++y)
+      for (int x = 0; x < grid.dims.x(); ++x) {
+        const std::size_t cell =
+            static_cast<std::size_t>(x) +
+            static_cast<std::size_t>(grid.dims.x()) *
+                (static_cast<std::size_t>(y) +
+                 static_cast<std::size_t>(grid.dims.y()) * static_cast<std::size_t>(z));
+        if (grid.offsets[cell + 1] == grid.offsets[cell]) continue;
+        const double d = static_cast<double>(grid.candidates[grid.offsets[cell]].lower_bound);
+        grid.centre_distance[Grid::brickIndex(x, y, z, grid.bricks)] =
+            static_cast<std::uint16_t>(std::min(65535.0, std::floor(d * Grid::kDistanceScale)));
+      }
 }
 
 ClosestPointResult MeshDistanceField::queryGrid(const Grid& grid, std::size_t cell,
@@ -532,20 +550,6 @@ ClosestPointResult MeshDistanceField::queryGrid(const Grid& grid, std::size_t ce
   return {point, std::sqrt(best2), best};
 }
 
-double MeshDistanceField::distanceLowerBound(const Eigen::Vector3d& p_O) const {
-  std::size_t cell = 0;
-  for (const Grid* grid : {&fine_, &coarse_}) {
-    if (!grid->locate(p_O, cell)) continue;
-    const std::uint32_t first = grid->offsets[cell];
-    if (grid->offsets[cell + 1] == first) continue;  // answered by the inner grid
-    // Lists are sorted by the (rounded-down) distance from the cell centre, so the first entry
-    // is the centre's distance to the mesh.
-    const double centre = static_cast<double>(grid->candidates[first].lower_bound);
-    return std::max(0.0, centre - (p_O - grid->centre(cell)).norm());
-  }
-  return std::sqrt(boxDistance2(mesh_bounds_.min, mesh_bounds_.max, p_O));
-}
-
 void MeshDistanceField::trianglesNear(const Eigen::Vector3d& p_O, double radius,
                                       std::vector<int>& out) const {
   out.clear();
@@ -571,6 +575,20 @@ void MeshDistanceField::trianglesNear(const Eigen::Vector3d& p_O, double radius,
   }
 }
 
+void MeshDistanceField::prefetch(const Eigen::Vector3d& p_O, int stage) const {
+  std::size_t cell = 0;
+  if (!fine_.locate(p_O, cell)) return;
+  if (stage == 0) {
+    __builtin_prefetch(fine_.offsets.data() + cell);
+    return;
+  }
+  const Candidate* first = fine_.candidates.data() + fine_.offsets[cell];
+  __builtin_prefetch(first);
+  __builtin_prefetch(first + 4);
+  if (fine_.offsets[cell + 1] > fine_.offsets[cell])
+    __builtin_prefetch(&triangles_[static_cast<std::size_t>(first->triangle)]);
+}
+
 ClosestPointResult MeshDistanceField::closest(const Eigen::Vector3d& p_O) const {
   std::size_t cell = 0;
   if (fine_.locate(p_O, cell)) return queryGrid(fine_, cell, p_O);
@@ -588,6 +606,7 @@ ClosestPointResult MeshDistanceField::closest(const Eigen::Vector3d& p_O) const 
 std::size_t MeshDistanceField::memoryBytes() const {
   const auto grid = [](const Grid& g) {
     return g.offsets.capacity() * sizeof(std::uint32_t) +
+           g.centre_distance.capacity() * sizeof(std::uint16_t) +
            g.candidates.capacity() * sizeof(Candidate);
   };
   return sizeof(*this) + triangles_.capacity() * sizeof(Triangle) +

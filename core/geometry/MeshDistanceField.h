@@ -38,9 +38,23 @@ class MeshDistanceField {
 
   std::size_t memoryBytes() const;
 
+  // Starts loading what closest(p_O) reads first (stage 0: the cell's list offsets, stage 1:
+  // the list head and its first triangle, which needs stage 0 in cache to be cheap). Issuing
+  // them for a batch of points before querying overlaps the cache misses that otherwise
+  // dominate a query near the surface. No effect on any result.
+  void prefetch(const Eigen::Vector3d& p_O, int stage) const;
+
   // A lower bound of distance(p_O) in O(1) inside the grids (the cell centre's exact distance
-  // minus the offset to it), and the distance to the mesh bounds outside them. For culling.
-  double distanceLowerBound(const Eigen::Vector3d& p_O) const;
+  // minus the offset to it), and the distance to the mesh bounds outside them. For culling, so
+  // it is inline and reads one 16-bit value per query: the collision test calls it for every
+  // node it visits.
+  double distanceLowerBound(const Eigen::Vector3d& p_O) const {
+    double bound;
+    if (fine_.centreBound(p_O, bound) || coarse_.centreBound(p_O, bound)) return bound;
+    const Eigen::Vector3d d =
+        (mesh_bounds_.min - p_O).cwiseMax(p_O - mesh_bounds_.max).cwiseMax(0.0);
+    return d.norm();
+  }
 
   // Fills `out` with every triangle within distance `radius` of p_O (exact point-triangle
   // distance). `out` is cleared first; no allocation once its capacity suffices.
@@ -86,7 +100,41 @@ class MeshDistanceField {
     Eigen::Vector3i dims = Eigen::Vector3i::Zero();
     std::vector<std::uint32_t> offsets;  // cells + 1 entries into candidates
     std::vector<Candidate> candidates;
+    // Per cell, the centre's distance to the mesh rounded down to a multiple of
+    // 1 / kDistanceScale mm (0 for cells the inner grid answers), the lower bound's only read.
+    // Stored as 16-bit values in 4x4x4 bricks: the collision test asks for runs of nearby
+    // points, which then mostly hit the same cache lines.
+    std::vector<std::uint16_t> centre_distance;
+    Eigen::Vector3i bricks = Eigen::Vector3i::Zero();
+    double inv_cell = 0;
 
+    static constexpr double kDistanceScale = 64.0;
+    static std::size_t brickIndex(int ix, int iy, int iz, const Eigen::Vector3i& bricks) {
+      const std::size_t brick =
+          static_cast<std::size_t>(ix >> 2) +
+          static_cast<std::size_t>(bricks.x()) *
+              (static_cast<std::size_t>(iy >> 2) +
+               static_cast<std::size_t>(bricks.y()) * static_cast<std::size_t>(iz >> 2));
+      return 64 * brick + static_cast<std::size_t>((ix & 3) | ((iy & 3) << 2) | ((iz & 3) << 4));
+    }
+
+    // Any cell gives a valid bound (the distance is 1-Lipschitz), so rounding in the cell
+    // choice is harmless; only the range check matters.
+    bool centreBound(const Eigen::Vector3d& p, double& bound) const {
+      const Eigen::Vector3d f = (p - origin) * inv_cell;
+      if (!(f.x() >= 0.0 && f.y() >= 0.0 && f.z() >= 0.0 && f.x() < dims.x() && f.y() < dims.y() &&
+            f.z() < dims.z()))
+        return false;
+      const int ix = static_cast<int>(f.x()), iy = static_cast<int>(f.y()),
+                iz = static_cast<int>(f.z());
+      const Eigen::Vector3d c =
+          origin + (Eigen::Vector3d(ix, iy, iz).array() + 0.5).matrix() * cell;
+      const double d = static_cast<double>(centre_distance[brickIndex(ix, iy, iz, bricks)]) *
+                           (1.0 / kDistanceScale) -
+                       (p - c).norm();
+      bound = d > 0.0 ? d : 0.0;
+      return true;
+    }
     std::size_t cellCount() const {
       return static_cast<std::size_t>(dims.x()) * static_cast<std::size_t>(dims.y()) *
              static_cast<std::size_t>(dims.z());

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -11,6 +12,13 @@ namespace evograsp {
 // A uniform grid over a mesh's bounds where each cell lists the triangles whose bounding box
 // overlaps it. Answers "which triangles can meet this small box" with a few array reads, which
 // the exact link-versus-object test needs many times per evaluation near contact.
+//
+// Each cell also carries planar slabs: a plane n.x = o and half-thickness h such that the part of
+// the mesh inside the (closed) cell lies within |n.x - o| <= h. One slab bounds the whole cell;
+// the cell's triangles are further grouped by plane, each group with its own slab. A convex set
+// (a triangle, a sphere) that lies strictly on one side of a slab cannot meet the mesh in that
+// cell, which settles most near-flush contacts without any triangle-triangle test.
+// Immutable after construction; queries only read.
 class TriangleBins {
  public:
   explicit TriangleBins(const TriangleMesh& mesh, double cell_mm = 2.0);
@@ -24,9 +32,57 @@ class TriangleBins {
     for (int z = a.z(); z <= b.z(); ++z)
       for (int y = a.y(); y <= b.y(); ++y)
         for (int x = a.x(); x <= b.x(); ++x) {
-          const std::size_t cell = index(x, y, z);
-          for (std::uint32_t i = offsets_[cell]; i < offsets_[cell + 1]; ++i)
+          const Cell& cell = cells_[index(x, y, z)];
+          for (std::uint32_t i = cell.first; i < cell.first + cell.count; ++i)
             if (!visit(static_cast<int>(triangles_[i]))) return false;
+        }
+    return true;
+  }
+
+  // Calls visit(t) for each triangle that may meet the triangle (p0, p1, p2), skipping those a
+  // slab proves apart in a cell. A triangle can be visited more than once. Returns false early
+  // when visit returns false.
+  template <typename Visit>
+  bool forEachTouchable(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
+                        const Eigen::Vector3d& p2, double slack, Visit&& visit) const {
+    const Eigen::Vector3d lo = p0.cwiseMin(p1).cwiseMin(p2).array() - slack;
+    const Eigen::Vector3d hi = p0.cwiseMax(p1).cwiseMax(p2).array() + slack;
+    Eigen::Vector3i a, b;
+    if (!cellRange(lo, hi, a, b)) return true;
+    for (int z = a.z(); z <= b.z(); ++z)
+      for (int y = a.y(); y <= b.y(); ++y)
+        for (int x = a.x(); x <= b.x(); ++x) {
+          const Cell& cell = cells_[index(x, y, z)];
+          if (cell.count == 0 || cell.slab.separates(p0, p1, p2)) continue;
+          for (std::uint32_t g = cell.first_group; g < cell.first_group + cell.groups; ++g) {
+            const Group& group = groups_[g];
+            if (group.slab.separates(p0, p1, p2)) continue;
+            for (std::uint32_t i = group.first; i < group.first + group.count; ++i)
+              if (!visit(static_cast<int>(triangles_[i]))) return false;
+          }
+        }
+    return true;
+  }
+
+  // True when the box c + axes * s, |s_i| <= half_i (axes orthonormal) cannot meet the mesh:
+  // each cell it overlaps is empty or has the box strictly on one side of its slab. Gives up
+  // (false) when the box spans more than `max_cells` cells. A flat box lying along the
+  // surface passes at any gap larger than the two thicknesses, which a ball of the same extent
+  // never would.
+  bool boxClear(const Eigen::Vector3d& c, const Eigen::Matrix3d& axes, const Eigen::Vector3d& half,
+                int max_cells) const {
+    const Eigen::Vector3d reach = axes.cwiseAbs() * half;
+    Eigen::Vector3i a, b;
+    if (!cellRange(c - reach, c + reach, a, b)) return true;
+    if ((b - a + Eigen::Vector3i::Ones()).prod() > max_cells) return false;
+    for (int z = a.z(); z <= b.z(); ++z)
+      for (int y = a.y(); y <= b.y(); ++y)
+        for (int x = a.x(); x <= b.x(); ++x) {
+          const Cell& cell = cells_[index(x, y, z)];
+          if (cell.count == 0) continue;
+          if (cell.slab.h < 0) return false;
+          const double r = (axes.transpose() * cell.slab.n).cwiseAbs().dot(half);
+          if (!(std::abs(cell.slab.side(c)) > cell.slab.h + r)) return false;
         }
     return true;
   }
@@ -39,8 +95,32 @@ class TriangleBins {
   }
   std::size_t triangleCount() const { return corners_.size() / 3; }
   std::size_t memoryBytes() const;
+  double cellMm() const { return cell_; }
 
  private:
+  struct Slab {
+    Eigen::Vector3d n = Eigen::Vector3d::Zero();
+    double o = 0;
+    double h = -1;  // negative: no usable slab
+    double side(const Eigen::Vector3d& p) const { return n.dot(p) - o; }
+    // Strictly beyond h on one side: touching the slab does not separate.
+    bool separates(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
+                   const Eigen::Vector3d& p2) const {
+      if (h < 0) return false;
+      const double s0 = side(p0), s1 = side(p1), s2 = side(p2);
+      return (s0 > h && s1 > h && s2 > h) || (s0 < -h && s1 < -h && s2 < -h);
+    }
+  };
+  struct Group {
+    Slab slab;
+    std::uint32_t first = 0, count = 0;  // into triangles_
+  };
+  struct Cell {
+    Slab slab;
+    std::uint32_t first = 0, count = 0;         // into triangles_
+    std::uint32_t first_group = 0, groups = 0;  // into groups_
+  };
+
   bool cellRange(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, Eigen::Vector3i& a,
                  Eigen::Vector3i& b) const;
   std::size_t index(int x, int y, int z) const {
@@ -49,11 +129,13 @@ class TriangleBins {
                (static_cast<std::size_t>(y) +
                 static_cast<std::size_t>(dims_.y()) * static_cast<std::size_t>(z));
   }
+  void buildSlabs();
 
   Eigen::Vector3d origin_;
   double cell_;
   Eigen::Vector3i dims_;
-  std::vector<std::uint32_t> offsets_;
+  std::vector<Cell> cells_;
+  std::vector<Group> groups_;
   std::vector<std::uint32_t> triangles_;
   std::vector<Eigen::Vector3d> corners_;
 };

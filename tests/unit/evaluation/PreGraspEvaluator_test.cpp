@@ -148,6 +148,50 @@ TEST(PreGraspEvaluator, FingersClosedIntoEachOtherCollide) {
   EXPECT_TRUE(evaluatePose(p, far, Eigen::Vector4d(0, 0, 0, 0), scratch).legal);
 }
 
+// legal() answers self-collision pairs through the culled grid path; it must give the tree
+// walk's answer for every pair, on uniform DOFs (many fingers closed into each other) and on
+// those same DOFs nudged so that touching pairs straddle contact.
+void crossCheckSelfPairs(const GraspProblem& p, std::size_t count) {
+  const std::vector<double> states = sampleUniformStates(p.space(), count, 23);
+  const auto n = static_cast<std::size_t>(p.space().size());
+  EvaluationScratch scratch(p);
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> g(0.0, 0.02);
+  std::size_t hits = 0, checked = 0;
+  std::vector<double> state(n);
+  for (std::size_t i = 0; i < count; ++i) {
+    for (int copy = 0; copy < 3; ++copy) {
+      for (std::size_t v = 0; v < n; ++v)
+        state[v] = states[i * n + v] + (copy == 0 || v < 6 ? 0.0 : g(rng));
+      p.space().dofValues(state.data(), scratch.hand.dof_values);
+      computeJointValues(p.hand(), scratch.hand.dof_values, scratch.hand.joint_values);
+      forwardKinematics(p.hand(), scratch.hand);
+      const auto& pairs = p.collision().selfPairs();
+      for (std::size_t k = 0; k < pairs.size(); ++k) {
+        const bool exact = p.collision().linksCollide(pairs[k].first, pairs[k].second,
+                                                      scratch.hand.X_HL, scratch.collision);
+        ASSERT_EQ(p.collision().selfPairTouches(k, scratch.hand.X_HL, scratch.collision), exact)
+            << "state " << i << " copy " << copy << " pair " << pairs[k].first << "-"
+            << pairs[k].second;
+        hits += exact;
+        ++checked;
+      }
+    }
+  }
+  std::cout << p.hand().name << ": " << checked << " pair checks, " << hits << " colliding\n";
+  EXPECT_GT(hits, checked / 200);
+}
+
+TEST(PreGraspEvaluator, SelfCollisionFastPathAgreesWithTreeWalkBarrett) {
+  EVOGRASP_REQUIRE_SHARED_MODELS();
+  crossCheckSelfPairs(barrettGlass(), 2000);
+}
+
+TEST(PreGraspEvaluator, SelfCollisionFastPathAgreesWithTreeWalkHuman) {
+  EVOGRASP_REQUIRE_SHARED_MODELS();
+  crossCheckSelfPairs(humanMug(), 1000);
+}
+
 TEST(PreGraspEvaluator, BatchIsBitIdenticalToSerial) {
   EVOGRASP_REQUIRE_SHARED_MODELS();
   const GraspProblem& p = humanMug();
@@ -156,7 +200,8 @@ TEST(PreGraspEvaluator, BatchIsBitIdenticalToSerial) {
   const std::size_t count = states.size() / n;
   std::vector<Evaluation> serial(count);
   EvaluationScratch scratch(p);
-  for (std::size_t i = 0; i < count; ++i) serial[i] = evaluateState(p, states.data() + i * n, scratch);
+  for (std::size_t i = 0; i < count; ++i)
+    serial[i] = evaluateState(p, states.data() + i * n, scratch);
   for (int threads : {1, 2, 4}) {
     ThreadPool pool(threads);
     auto per_worker = makeScratch(p, pool.size());

@@ -1,0 +1,68 @@
+#include "app/cli/Commands.h"
+#include "app/cli/ProblemArgs.h"
+#include "core/Errors.h"
+#include "core/grasp/FinalGrasp.h"
+
+namespace evograsp::cli {
+
+nlohmann::json runQuality(const CommandLine& args) {
+  args.accept({"hand", "object", "scale", "pose", "dofs", "state", "approach-mm"},
+              {"no-approach", "no-close", "point-contacts"});
+  const auto problem = loadProblem(args);
+  const HandModel& hand = problem->hand();
+  Eigen::Isometry3d X_OH;
+  Eigen::VectorXd dofs(hand.dofCount());
+  if (args.has("state")) {
+    const auto state = parseState(args, problem->space());
+    X_OH = problem->space().handPose(state.data());
+    problem->space().dofValues(state.data(), dofs);
+  } else {
+    if (!args.has("pose") || !args.has("dofs"))
+      throw UsageError{"'quality' needs --pose and --dofs (or --state)"};
+    X_OH = parsePose(args);
+    dofs = parseDofs(args, hand);
+  }
+  FinalGraspOptions options;
+  options.execution.approach = !args.flag("no-approach");
+  options.execution.close = !args.flag("no-close");
+  if (const auto d = args.number("approach-mm")) {
+    if (*d < 0) throw InvalidArgument("--approach-mm must not be negative");
+    options.execution.approach_distance_mm = *d;
+  }
+  options.contacts.soft_fingers = !args.flag("point-contacts");
+
+  EvaluationScratch scratch(*problem);
+  GraspWrenchSpace wrench_space;
+  const FinalGrasp f = evaluateFinalGrasp(*problem, X_OH, dofs, options, scratch, wrench_space);
+
+  nlohmann::json contacts = nlohmann::json::array();
+  for (const GraspContact& c : f.contacts) {
+    const Eigen::Vector3d out = -c.normal_O;
+    contacts.push_back({{"link", hand.links[static_cast<std::size_t>(c.link)].name},
+                        {"point", {c.point_O.x(), c.point_O.y(), c.point_O.z()}},
+                        {"normal", {out.x(), out.y(), out.z()}},
+                        {"mu", c.mu},
+                        {"model", c.model == ContactModel::SoftFinger ? "soft_finger" : "point"}});
+  }
+  nlohmann::json result = {{"pose", poseJson(f.grasp.X_OH)},
+                           {"dofs", vectorJson(f.grasp.dofs)},
+                           {"joint_values", vectorJson(f.grasp.joint_values)},
+                           {"contacts", contacts},
+                           {"epsilon", f.quality.epsilon},
+                           {"volume", f.quality.volume},
+                           {"force_closure", f.quality.force_closure},
+                           {"energy", f.energy},
+                           {"pre_grasp_collides", f.grasp.pre_grasp_collides},
+                           {"approach_mm", f.grasp.approach_mm},
+                           {"approach_made_contact", f.grasp.approach_made_contact},
+                           {"wrench_count", f.quality.wrench_count}};
+  std::string note = f.grasp.note;
+  if (objectMeshInverted(problem->object()))
+    note += std::string(note.empty() ? "" : "; ") +
+            "the object's mesh is inside out (faces point inward); contact normals were flipped";
+  if (!f.quality.note.empty()) note += std::string(note.empty() ? "" : "; ") + f.quality.note;
+  result["note"] = note;
+  return result;
+}
+
+}  // namespace evograsp::cli

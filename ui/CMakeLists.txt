@@ -1,0 +1,26 @@
+# The Qt5 desktop layer: widgets, the planner thread, sessions. It drives the same core planner
+# classes as evograsp-cli and shows render's GraspScene; no planning logic lives here.
+find_package(Qt5 REQUIRED COMPONENTS Widgets OpenGL Charts Test)
+find_package(SoQt REQUIRED)
+
+add_library(evograsp_ui STATIC
+  EigengraspDialog.cpp
+  Launch.cpp
+  MainWindow.cpp
+  ModelChooser.cpp
+  PerformanceChart.cpp
+  PlanRunner.cpp
+  PlannerDialog.cpp
+  PlannerSettings.cpp
+  Session.cpp
+  ValidatedField.cpp)
+set_target_properties(evograsp_ui PROPERTIES AUTOMOC ON)
+target_include_directories(evograsp_ui PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/..")
+target_link_libraries(evograsp_ui
+  PUBLIC evograsp_render evograsp_core SoQt::SoQt Qt5::Widgets Qt5::OpenGL Qt5::Charts
+         nlohmann_json::nlohmann_json
+  PRIVATE evograsp_warnings)
+
+if(EVOGRASP_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

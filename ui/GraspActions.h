@@ -1,0 +1,45 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <vector>
+
+#include "core/evaluation/GraspProblem.h"
+#include "core/grasp/GraspContact.h"
+
+namespace evograsp::ui {
+
+// THE SEAM TO core/grasp (final-grasp execution), which is not built yet.
+//
+// "Auto grasp", "Execute grasp", the ε/ν readout and the "final-grasp Q_final" energy are in the
+// UI but disabled, with the tooltip kNeedsFinalGrasp, as long as MainWindow is given no
+// GraspActions (the default). When core/grasp lands, implement this interface on top of it (in
+// ui/, a thin adapter), pass an instance to MainWindow, and the widgets enable themselves. No
+// part of the UI computes or shows a final-grasp number by any other path.
+inline constexpr const char* kNeedsFinalGrasp = "needs the final-grasp module";
+
+// What a final grasp produced: the hand where it stopped, its contacts on the object and the
+// grasp-wrench-space quality (ε = radius of the largest ball around the origin, ν = volume).
+struct FinalGrasp {
+  Eigen::Isometry3d X_OH = Eigen::Isometry3d::Identity();  // after the approach
+  Eigen::VectorXd dofs;                                    // after closing
+  std::vector<GraspContact> contacts;
+  bool force_closure = false;
+  double epsilon = 0.0;
+  double volume = 0.0;
+};
+
+class GraspActions {
+ public:
+  virtual ~GraspActions() = default;
+
+  // Grasp ▸ Auto grasp: close the fingers from the current placement (GraspIt!'s autoGrasp).
+  virtual FinalGrasp autoGrasp(const GraspProblem& problem, const Eigen::Isometry3d& X_OH,
+                               const Eigen::VectorXd& dofs) = 0;
+  // Planner dialog ▸ Execute grasp: approach along the approach direction from a pre-grasp
+  // state (thesis chromosome), then close and measure.
+  virtual FinalGrasp executeGrasp(const GraspProblem& problem,
+                                  const std::vector<double>& state) = 0;
+};
+
+}  // namespace evograsp::ui

@@ -1,0 +1,600 @@
+#include "ui/MainWindow.h"
+
+#include <Inventor/Qt/SoQt.h>
+#include <Inventor/Qt/viewers/SoQtExaminerViewer.h>
+#include <Inventor/SbViewportRegion.h>
+#include <Inventor/draggers/SoTransformerDragger.h>
+#include <Inventor/nodes/SoPerspectiveCamera.h>
+#include <Inventor/nodes/SoSeparator.h>
+#include <Inventor/nodes/SoSwitch.h>
+
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QGLWidget>
+#include <QLabel>
+#include <QMenu>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QOpenGLWidget>
+#include <QSettings>
+#include <QStatusBar>
+#include <QTableWidget>
+#include <QTimer>
+#include <QToolBar>
+#include <QVBoxLayout>
+
+#include "core/Errors.h"
+#include "core/io/HandLoader.h"
+#include "core/io/ObjectLoader.h"
+#include "core/io/ResourceLocator.h"
+#include "core/planners/AnnealingPlanner.h"
+#include "render/CoinInit.h"
+#include "render/GraspScene.h"
+#include "ui/EigengraspDialog.h"
+#include "ui/ModelChooser.h"
+#include "ui/PlannerDialog.h"
+#include "ui/Session.h"
+
+namespace evograsp::ui {
+
+namespace {
+
+constexpr int kRecentCount = 8;
+const char* kRecentHands = "recent/hands";
+const char* kRecentObjects = "recent/objects";
+
+// SoQt keeps its first top-level widget for the life of the process; later windows (tests open
+// several) reuse that initialisation.
+void initSoQtOnce(QWidget* top_level) {
+  static bool initialised = false;
+  if (initialised) return;
+  render::initCoin();
+  SoQt::init(top_level);
+  initialised = true;
+}
+
+QStringList toQt(const std::vector<std::string>& names) {
+  QStringList list;
+  for (const auto& n : names) list << QString::fromStdString(n);
+  return list;
+}
+
+// Built-in names stay names; files become absolute so sessions and recent lists survive a cd.
+QString canonicalSpec(const QString& spec) {
+  const QFileInfo info(spec);
+  return info.exists() && info.isFile() ? info.absoluteFilePath() : spec;
+}
+
+class WaitCursor {
+ public:
+  WaitCursor() { QApplication::setOverrideCursor(Qt::WaitCursor); }
+  ~WaitCursor() { QApplication::restoreOverrideCursor(); }
+  WaitCursor(const WaitCursor&) = delete;
+  WaitCursor& operator=(const WaitCursor&) = delete;
+};
+
+Eigen::Isometry3d draggerPose(const SoTransformerDragger& d) {
+  const SbVec3f t = d.translation.getValue();
+  float x, y, z, w;
+  d.rotation.getValue().getValue(x, y, z, w);
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = Eigen::Quaterniond(w, x, y, z).normalized().toRotationMatrix();
+  X.translation() = Eigen::Vector3d(t[0], t[1], t[2]);
+  return X;
+}
+
+}  // namespace
+
+MainWindow::MainWindow(std::unique_ptr<GraspActions> grasp_actions, QWidget* parent)
+    : QMainWindow(parent), grasp_actions_(std::move(grasp_actions)) {
+  setObjectName("mainWindow");
+  setWindowTitle(tr("EvoGrasp"));
+  initSoQtOnce(this);
+  restoreDefaultErrorReporter();
+
+  auto* central = new QWidget(this);
+  auto* layout = new QVBoxLayout(central);
+  layout->setContentsMargins(0, 0, 0, 0);
+  viewer_ = new SoQtExaminerViewer(central);
+  layout->addWidget(viewer_->getWidget());
+  setCentralWidget(central);
+
+  // Our own camera comes first in the graph: the scene's label overlay brings an orthographic
+  // camera that the viewer would otherwise adopt as its own.
+  viewer_root_ = new SoSeparator;
+  viewer_root_->ref();
+  camera_ = new SoPerspectiveCamera;
+  viewer_root_->addChild(camera_);
+  scene_slot_ = new SoSeparator;
+  viewer_root_->addChild(scene_slot_);
+  dragger_switch_ = new SoSwitch;
+  dragger_switch_->whichChild = SO_SWITCH_NONE;
+  dragger_ = new SoTransformerDragger;
+  dragger_->addValueChangedCallback(&MainWindow::draggerMoved, this);
+  dragger_switch_->addChild(dragger_);
+  viewer_root_->addChild(dragger_switch_);
+  viewer_->setSceneGraph(viewer_root_);
+  viewer_->setBackgroundColor(SbColor(0.18f, 0.2f, 0.24f));
+
+  planner_ = new PlannerDialog(this);
+  eigengrasps_ = new EigengraspDialog(this);
+  connect(planner_, &PlannerDialog::progressed, this, &MainWindow::onProgress);
+  connect(planner_, &PlannerDialog::stateSelected, this, &MainWindow::setHandState);
+  connect(planner_, &PlannerDialog::resultsCleared, this, [this] {
+    if (scene_) scene_->clearPopulation();
+    updateLabel();
+  });
+  connect(planner_, &PlannerDialog::planFinished, this, [this](const PlanResult& r) {
+    updateLabel(tr("%1: %2 evaluations, best %3")
+                    .arg(QString::fromStdString(r.planner))
+                    .arg(r.evaluations)
+                    .arg(r.best.empty() ? QStringLiteral("—") : QString::number(r.best[0].energy)));
+    // As GraspIt! does after a plan, show the best pre-grasp.
+    if (!r.best.empty()) planner_->bestTable()->selectRow(0);
+  });
+  connect(planner_, &PlannerDialog::planFailed, this,
+          [this](const QString& message) { report(tr("Planning failed"), message); });
+  connect(planner_, &PlannerDialog::executeGraspRequested, this,
+          [this](const std::vector<double>& state) {
+            if (!grasp_actions_ || !problem_) return;
+            try {
+              showFinalGrasp(grasp_actions_->executeGrasp(*problem_, state));
+            } catch (const std::exception& e) {
+              report(tr("Execute grasp failed"), QString::fromStdString(e.what()));
+            }
+          });
+  planner_->setFinalGraspAvailable(grasp_actions_ != nullptr);
+  connect(eigengrasps_, &EigengraspDialog::amplitudesChanged, this,
+          [this](const Eigen::VectorXd& a) {
+            if (!problem_) return;
+            Eigen::VectorXd dofs(problem_->hand().dofCount());
+            problem_->hand().eigengrasps.amplitudesToDofsUnclamped(a, dofs);
+            problem_->hand().clampDofs(dofs);
+            setHandPose(X_OH_, dofs);
+          });
+
+  hand_status_ = new QLabel;
+  hand_status_->setObjectName("handStatusLabel");
+  quality_ = new QLabel(tr("ε = —   ν = —"));
+  quality_->setObjectName("qualityLabel");
+  quality_->setEnabled(grasp_actions_ != nullptr);
+  quality_->setToolTip(grasp_actions_ ? tr("Quality of the last final grasp")
+                                      : tr(kNeedsFinalGrasp));
+  statusBar()->addWidget(hand_status_, 1);
+  statusBar()->addPermanentWidget(quality_);
+
+  buildMenus();
+  resize(1100, 800);
+}
+
+MainWindow::~MainWindow() {
+  // The planner thread may still hold the problem; end it before anything else goes.
+  planner_->runner().blockSignals(true);
+  planner_->runner().stopAndWait();
+  viewer_->setSceneGraph(nullptr);
+  delete viewer_;
+  scene_slot_->removeAllChildren();
+  scene_.reset();
+  viewer_root_->unref();
+}
+
+void MainWindow::buildMenus() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  QAction* open_hand = file->addAction(tr("Open &hand…"), this, &MainWindow::chooseHand);
+  open_hand->setObjectName("openHandAction");
+  QAction* open_object = file->addAction(tr("Open &object…"), this, &MainWindow::chooseObject);
+  open_object->setObjectName("openObjectAction");
+  recent_menu_ = file->addMenu(tr("Open &recent"));
+  connect(recent_menu_, &QMenu::aboutToShow, this, &MainWindow::fillRecentMenu);
+  file->addSeparator();
+  file->addAction(tr("&Load session…"), this, &MainWindow::chooseSessionToLoad)
+      ->setObjectName("loadSessionAction");
+  file->addAction(tr("&Save session…"), this, &MainWindow::chooseSessionToSave)
+      ->setObjectName("saveSessionAction");
+  file->addSeparator();
+  QAction* screenshot =
+      file->addAction(tr("Export &screenshot (PNG)…"), this, &MainWindow::chooseScreenshot);
+  screenshot->setObjectName("screenshotAction");
+  file->addSeparator();
+  file->addAction(tr("&Quit"), this, &QWidget::close, QKeySequence::Quit);
+
+  QMenu* view = menuBar()->addMenu(tr("&View"));
+  QAction* reset = view->addAction(tr("&Reset camera"), this, &MainWindow::resetCamera);
+  reset->setObjectName("resetCameraAction");
+  const auto toggle = [&](const QString& text, const char* name, auto apply) {
+    QAction* a = view->addAction(text);
+    a->setObjectName(name);
+    a->setCheckable(true);
+    a->setChecked(true);
+    connect(a, &QAction::toggled, this, [this, apply](bool on) {
+      if (scene_) apply(*scene_, on);
+    });
+    return a;
+  };
+  show_virtual_ = toggle(tr("Show &virtual contacts"), "showVirtualContactsAction",
+                         [](render::GraspScene& s, bool on) { s.setVirtualContactsVisible(on); });
+  show_cones_ = toggle(tr("Show &friction cones"), "showFrictionConesAction",
+                       [](render::GraspScene& s, bool on) { s.setFrictionConesVisible(on); });
+  show_population_ = toggle(tr("Show &population"), "showPopulationAction",
+                            [](render::GraspScene& s, bool on) { s.setPopulationVisible(on); });
+
+  QMenu* grasp = menuBar()->addMenu(tr("&Grasp"));
+  grasp->setToolTipsVisible(true);  // the disabled actions say why
+  QAction* eigen = grasp->addAction(tr("&Eigengrasps…"), this, [this] {
+    eigengrasps_->show();
+    eigengrasps_->raise();
+  });
+  eigen->setObjectName("eigengraspAction");
+  move_hand_ = grasp->addAction(tr("&Move hand with dragger"));
+  move_hand_->setObjectName("moveHandAction");
+  move_hand_->setCheckable(true);
+  move_hand_->setToolTip(tr("Drag the hand; Esc toggles between camera and dragger"));
+  connect(move_hand_, &QAction::toggled, this, &MainWindow::setDraggerActive);
+  grasp->addSeparator();
+  auto_grasp_ = grasp->addAction(tr("&Auto grasp"), this, [this] {
+    if (!grasp_actions_ || !problem_) return;
+    try {
+      showFinalGrasp(grasp_actions_->autoGrasp(*problem_, X_OH_, dofs_));
+    } catch (const std::exception& e) {
+      report(tr("Auto grasp failed"), QString::fromStdString(e.what()));
+    }
+  });
+  auto_grasp_->setObjectName("autoGraspAction");
+  quality_action_ = grasp->addAction(tr("Live ε/ν &readout"));
+  quality_action_->setObjectName("qualityAction");
+  quality_action_->setCheckable(true);
+  connect(quality_action_, &QAction::toggled, quality_, &QWidget::setVisible);
+  quality_action_->setChecked(true);
+  for (QAction* a : {auto_grasp_, quality_action_}) {
+    a->setEnabled(grasp_actions_ != nullptr);
+    if (!grasp_actions_) a->setToolTip(tr(kNeedsFinalGrasp));
+  }
+
+  QMenu* plan = menuBar()->addMenu(tr("&Planner"));
+  QAction* planner = plan->addAction(tr("&EigenGrasp planner…"), this, [this] {
+    planner_->show();
+    planner_->raise();
+  });
+  planner->setObjectName("plannerAction");
+
+  QToolBar* tools = addToolBar(tr("Main"));
+  tools->setObjectName("mainToolBar");
+  for (QAction* a : {open_hand, open_object, planner, eigen, reset, screenshot})
+    tools->addAction(a);
+  tools->addAction(move_hand_);
+}
+
+void MainWindow::setErrorReporter(ErrorReporter reporter) {
+  reporter_ = std::move(reporter);
+}
+
+void MainWindow::restoreDefaultErrorReporter() {
+  reporter_ = [this](const QString& title, const QString& message) {
+    QMessageBox box(QMessageBox::Warning, title, message, QMessageBox::Ok, this);
+    box.setObjectName("errorBox");
+    box.exec();
+  };
+}
+
+void MainWindow::report(const QString& title, const QString& message) {
+  statusBar()->showMessage(message, 10000);
+  if (reporter_) reporter_(title, message);
+}
+
+bool MainWindow::openHand(const QString& spec) {
+  return openProblem(spec, object_spec_.isEmpty() ? QStringLiteral("glass") : object_spec_);
+}
+
+bool MainWindow::openObject(const QString& spec) {
+  return openProblem(hand_spec_.isEmpty() ? QStringLiteral("barrett") : hand_spec_, spec);
+}
+
+bool MainWindow::openProblem(const QString& hand_spec, const QString& object_spec) {
+  const QString hand_id = canonicalSpec(hand_spec), object_id = canonicalSpec(object_spec);
+  std::shared_ptr<const GraspProblem> problem;
+  try {
+    const WaitCursor wait;
+    const auto resources = io::ResourceLocator::fromEnvironment();
+    // Only what changed is read again; the other model is copied from the current problem.
+    HandModel hand = problem_ && hand_id == hand_spec_
+                         ? problem_->hand()
+                         : io::loadHand(resources.hand(hand_id.toStdString()));
+    ObjectModel object = problem_ && object_id == object_spec_
+                             ? problem_->object()
+                             : io::loadObject(resources.object(object_id.toStdString()));
+    problem = std::make_shared<const GraspProblem>(std::move(hand), std::move(object));
+  } catch (const std::exception& e) {
+    report(tr("Cannot open the model"), QString::fromStdString(e.what()));
+    return false;
+  }
+  // A plan of the old problem would fill the table with states of another hand.
+  planner_->runner().stopAndWait();
+  install(std::move(problem), hand_id, object_id);
+  if (QFileInfo(hand_id).isFile()) rememberRecent(kRecentHands, hand_id);
+  if (QFileInfo(object_id).isFile()) rememberRecent(kRecentObjects, object_id);
+  return true;
+}
+
+void MainWindow::install(std::shared_ptr<const GraspProblem> problem, const QString& hand_spec,
+                         const QString& object_spec) {
+  auto scene = std::make_unique<render::GraspScene>(problem->hand(), problem->object());
+  scene_slot_->removeAllChildren();
+  scene_ = std::move(scene);
+  scene_slot_->addChild(scene_->root());
+  scene_->setVirtualContactsVisible(show_virtual_->isChecked());
+  scene_->setFrictionConesVisible(show_cones_->isChecked());
+  scene_->setPopulationVisible(show_population_->isChecked());
+
+  problem_ = std::move(problem);
+  scratch_ = std::make_unique<EvaluationScratch>(*problem_);
+  hand_spec_ = hand_spec;
+  object_spec_ = object_spec;
+  for (const auto& w : problem_->hand().warnings)
+    statusBar()->showMessage(tr("warning: %1").arg(QString::fromStdString(w)), 10000);
+
+  const double size = std::max(20.0, 0.6 * problem_->object().max_radius);
+  dragger_->scaleFactor.setValue(static_cast<float>(size), static_cast<float>(size),
+                                 static_cast<float>(size));
+  eigengrasps_->setBasis(problem_->hand().eigengrasps);
+  planner_->setProblem(problem_);
+  setWindowTitle(tr("EvoGrasp — %1 + %2")
+                     .arg(QString::fromStdString(problem_->hand().name))
+                     .arg(QString::fromStdString(problem_->object().name)));
+  // GraspIt!'s planner-dialog start: amplitudes at their minimum, the hand above the object.
+  setHandState(AnnealingPlanner::initialState(problem_->space()));
+  updateLabel();
+  resetCamera();
+}
+
+void MainWindow::setHandState(const std::vector<double>& state) {
+  if (!problem_ || static_cast<int>(state.size()) != problem_->space().size()) return;
+  Eigen::VectorXd dofs(problem_->hand().dofCount());
+  problem_->space().dofValues(state.data(), dofs);
+  setHandPose(problem_->space().handPose(state.data()), dofs);
+}
+
+void MainWindow::setHandPose(const Eigen::Isometry3d& X_OH, const Eigen::VectorXd& dofs) {
+  if (!problem_ || dofs.size() != problem_->hand().dofCount()) return;
+  X_OH_ = X_OH;
+  dofs_ = dofs;
+  const Evaluation e = evaluatePose(*problem_, X_OH_, dofs_, *scratch_);
+  const auto& X_HL = scratch_->hand.X_HL;  // filled by evaluatePose's forward kinematics
+  scene_->setHand(X_OH_, X_HL);
+  scene_->setVirtualContactsFromHand(X_OH_, X_HL);
+  colliding_ = !e.legal;
+  scene_->setHandColliding(colliding_);
+  if (e.legal) {
+    hand_status_->setText(tr("legal, Q_pre = %1").arg(e.energy, 0, 'g', 6));
+  } else {
+    // The report walks every pair; only worth it for the status line of an illegal pose.
+    const CollisionReport r = problem_->collision().report(X_OH_, X_HL, scratch_->collision);
+    QStringList links;
+    for (int l = 0; l < problem_->hand().linkCount(); ++l)
+      if ((r.with_object | r.with_hand) & (std::uint64_t{1} << l))
+        links << QString::fromStdString(problem_->hand().links[static_cast<std::size_t>(l)].name);
+    hand_status_->setText(tr("colliding: %1").arg(links.join(", ")));
+  }
+  eigengrasps_->setAmplitudes(problem_->hand().eigengrasps.dofsToAmplitudes(dofs_));
+  syncDragger();
+}
+
+void MainWindow::syncDragger() {
+  if (syncing_dragger_) return;
+  syncing_dragger_ = true;
+  const Eigen::Vector3d t = X_OH_.translation();
+  const Eigen::Quaterniond q(X_OH_.linear());
+  dragger_->translation.setValue(static_cast<float>(t.x()), static_cast<float>(t.y()),
+                                 static_cast<float>(t.z()));
+  dragger_->rotation.setValue(static_cast<float>(q.x()), static_cast<float>(q.y()),
+                              static_cast<float>(q.z()), static_cast<float>(q.w()));
+  syncing_dragger_ = false;
+}
+
+void MainWindow::draggerMoved(void* self, SoDragger* /*dragger*/) {
+  static_cast<MainWindow*>(self)->onDragged();
+}
+
+void MainWindow::onDragged() {
+  if (syncing_dragger_ || !problem_) return;
+  syncing_dragger_ = true;  // the dragger already shows this pose
+  setHandPose(draggerPose(*dragger_), dofs_);
+  syncing_dragger_ = false;
+}
+
+void MainWindow::setDraggerActive(bool active) {
+  dragger_switch_->whichChild = active ? SO_SWITCH_ALL : SO_SWITCH_NONE;
+  viewer_->setViewing(!active);  // draggers only get events outside viewing mode
+  if (move_hand_->isChecked() != active) move_hand_->setChecked(active);
+}
+
+void MainWindow::onProgress(const PlanProgress& p) {
+  if (!scene_ || !problem_) return;
+  scene_->setPopulation(problem_->space(), p.snapshot);
+  updateLabel(tr("generation %1, %2 evaluations, best %3")
+                  .arg(p.snapshot.generation)
+                  .arg(p.snapshot.evaluations)
+                  .arg(p.snapshot.best_energy, 0, 'g', 6));
+}
+
+void MainWindow::updateLabel(const QString& extra) {
+  if (!scene_ || !problem_) return;
+  QString text = QString::fromStdString(problem_->hand().name + " + " + problem_->object().name);
+  if (!extra.isEmpty()) text += "\n" + extra;
+  scene_->setLabel(text.toStdString());
+}
+
+void MainWindow::showFinalGrasp(const FinalGrasp& g) {
+  setHandPose(g.X_OH, g.dofs);
+  scene_->setContacts(g.contacts);
+  quality_->setText(g.force_closure
+                        ? tr("ε = %1   ν = %2").arg(g.epsilon, 0, 'g', 4).arg(g.volume, 0, 'g', 4)
+                        : tr("no force closure"));
+}
+
+void MainWindow::resetCamera() {
+  if (!scene_) return;
+  // Objects stand on z (GraspIt!'s convention): look at them from the side, a little above.
+  camera_->orientation.setValue(SbVec3f(1, 0, 0), 1.22f);
+  camera_->viewAll(scene_->content(), viewer_->getViewportRegion(),
+                   0.7f);  // bounding spheres are loose
+  viewer_->saveHomePosition();
+}
+
+QImage MainWindow::grabView() {
+  QWidget* gl = viewer_->getGLWidget();
+  if (auto* legacy = qobject_cast<QGLWidget*>(gl)) {
+    viewer_->render();
+    return legacy->grabFrameBuffer();
+  }
+  if (auto* modern = qobject_cast<QOpenGLWidget*>(gl)) return modern->grabFramebuffer();
+  return {};
+}
+
+bool MainWindow::saveScreenshot(const QString& file) {
+  const QImage image = grabView();
+  if (image.isNull()) {
+    report(tr("Screenshot failed"), tr("The 3D view could not be read back"));
+    return false;
+  }
+  if (!image.save(file, "PNG")) {
+    report(tr("Screenshot failed"), tr("%1: cannot write the PNG").arg(file));
+    return false;
+  }
+  statusBar()->showMessage(tr("saved %1").arg(file), 5000);
+  return true;
+}
+
+bool MainWindow::saveSession(const QString& file) {
+  if (!problem_) {
+    report(tr("Cannot save the session"), tr("Load a hand and an object first"));
+    return false;
+  }
+  try {
+    Session s;
+    s.hand = hand_spec_.toStdString();
+    s.object = object_spec_.toStdString();
+    s.settings = planner_->settings();
+    s.result = planner_->result();
+    writeSession(file.toStdString(), s, problem_->space());
+  } catch (const std::exception& e) {
+    report(tr("Cannot save the session"), QString::fromStdString(e.what()));
+    return false;
+  }
+  statusBar()->showMessage(tr("saved %1").arg(file), 5000);
+  return true;
+}
+
+bool MainWindow::loadSession(const QString& file) {
+  Session s;
+  try {
+    s = readSession(file.toStdString());
+  } catch (const std::exception& e) {
+    report(tr("Cannot load the session"), QString::fromStdString(e.what()));
+    return false;
+  }
+  const QString hand = QString::fromStdString(s.hand), object = QString::fromStdString(s.object);
+  if ((hand != hand_spec_ || object != object_spec_ || !problem_) && !openProblem(hand, object))
+    return false;
+  if (planner_->running()) planner_->runner().stopAndWait();
+  planner_->setSettings(s.settings);
+  if (s.result) {
+    for (const ScoredState& b : s.result->best)
+      if (static_cast<int>(b.state.size()) != problem_->space().size()) {
+        report(tr("Cannot load the session"),
+               tr("%1: a best state has %2 values; %3 has %4 search variables")
+                   .arg(file)
+                   .arg(b.state.size())
+                   .arg(QString::fromStdString(problem_->hand().name))
+                   .arg(problem_->space().size()));
+        return false;
+      }
+    planner_->setResult(*s.result);
+    if (!s.result->best.empty()) planner_->bestTable()->selectRow(0);
+  }
+  return true;
+}
+
+void MainWindow::chooseHand() {
+  ModelChooser chooser(ModelChooser::Kind::Hand,
+                       toQt(io::ResourceLocator::fromEnvironment().handNames()), this);
+  if (chooser.exec() == QDialog::Accepted) openHand(chooser.choice());
+}
+
+void MainWindow::chooseObject() {
+  ModelChooser chooser(ModelChooser::Kind::Object,
+                       toQt(io::ResourceLocator::fromEnvironment().objectNames()), this);
+  if (chooser.exec() == QDialog::Accepted) openObject(chooser.choice());
+}
+
+void MainWindow::chooseSessionToLoad() {
+  const QString file = QFileDialog::getOpenFileName(this, tr("Load session"), QString(),
+                                                    tr("EvoGrasp session (*.json)"));
+  if (!file.isEmpty()) loadSession(file);
+}
+
+void MainWindow::chooseSessionToSave() {
+  QString file = QFileDialog::getSaveFileName(this, tr("Save session"), "session.json",
+                                              tr("EvoGrasp session (*.json)"));
+  if (file.isEmpty()) return;
+  if (QFileInfo(file).suffix().isEmpty()) file += ".json";
+  saveSession(file);
+}
+
+void MainWindow::chooseScreenshot() {
+  QString file = QFileDialog::getSaveFileName(this, tr("Export screenshot"), "evograsp.png",
+                                              tr("PNG image (*.png)"));
+  if (file.isEmpty()) return;
+  if (QFileInfo(file).suffix().isEmpty()) file += ".png";
+  saveScreenshot(file);
+}
+
+void MainWindow::rememberRecent(const QString& key, const QString& spec) {
+  QSettings settings;
+  QStringList list = settings.value(key).toStringList();
+  list.removeAll(spec);
+  list.prepend(spec);
+  while (list.size() > kRecentCount) list.removeLast();
+  settings.setValue(key, list);
+}
+
+void MainWindow::fillRecentMenu() {
+  recent_menu_->clear();
+  QSettings settings;
+  const QStringList hands = settings.value(kRecentHands).toStringList();
+  const QStringList objects = settings.value(kRecentObjects).toStringList();
+  for (const QString& h : hands)
+    recent_menu_->addAction(tr("Hand: %1").arg(h), this, [this, h] { openHand(h); });
+  if (!hands.isEmpty() && !objects.isEmpty()) recent_menu_->addSeparator();
+  for (const QString& o : objects)
+    recent_menu_->addAction(tr("Object: %1").arg(o), this, [this, o] { openObject(o); });
+  if (hands.isEmpty() && objects.isEmpty())
+    recent_menu_->addAction(tr("(none)"))->setEnabled(false);
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  // Closing ends the planner thread cleanly; whatever it found is kept in the table.
+  planner_->runner().stopAndWait();
+  planner_->close();
+  eigengrasps_->close();
+  event->accept();
+}
+
+void MainWindow::showEvent(QShowEvent* event) {
+  QMainWindow::showEvent(event);
+  if (nudged_) return;
+  nudged_ = true;
+  // Under Xvfb without a window manager the GL area stays black until the window is resized
+  // once after it is shown; a pixel and back is enough and invisible elsewhere.
+  QTimer::singleShot(50, this, [this] {
+    resize(width() + 1, height());
+    QTimer::singleShot(50, this, [this] {
+      resize(width() - 1, height());
+      QTimer::singleShot(50, this, [this] { view_ready_ = true; });
+    });
+  });
+}
+
+}  // namespace evograsp::ui

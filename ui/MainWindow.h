@@ -1,0 +1,146 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <QImage>
+#include <QMainWindow>
+#include <QString>
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "core/evaluation/GraspProblem.h"
+#include "core/evaluation/PreGraspEvaluator.h"
+#include "ui/GraspActions.h"
+
+class QAction;
+class QLabel;
+class QMenu;
+class SoQtExaminerViewer;
+class SoSeparator;
+class SoSwitch;
+class SoPerspectiveCamera;
+class SoTransformerDragger;
+class SoDragger;
+
+namespace evograsp::render {
+class GraspScene;
+}
+
+namespace evograsp::ui {
+
+class EigengraspDialog;
+class PlannerDialog;
+struct PlanProgress;
+
+// The evograsp main window: a Coin examiner viewer on a GraspScene, menus for models,
+// sessions, views, grasps and the planner. Owns the loaded GraspProblem (shared read-only with
+// a running planner) and the hand's current placement.
+class MainWindow final : public QMainWindow {
+  Q_OBJECT
+
+ public:
+  // How errors reach the user; the default shows a QMessageBox named "errorBox".
+  using ErrorReporter = std::function<void(const QString& title, const QString& message)>;
+
+  // `grasp_actions` null (until core/grasp lands) leaves the final-grasp actions disabled.
+  explicit MainWindow(std::unique_ptr<GraspActions> grasp_actions = nullptr,
+                      QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  void setErrorReporter(ErrorReporter reporter);
+  void restoreDefaultErrorReporter();
+
+  // A built-in name or a file. On failure the error is reported and the scene stays as it was.
+  bool openHand(const QString& name_or_path);
+  bool openObject(const QString& name_or_path);
+  bool openProblem(const QString& hand, const QString& object);
+  QString handSpec() const { return hand_spec_; }
+  QString objectSpec() const { return object_spec_; }
+
+  bool saveSession(const QString& file);
+  bool loadSession(const QString& file);
+
+  // The 3D view as rendered (from the GL frame buffer; QWidget::grab() would be black).
+  QImage grabView();
+  bool saveScreenshot(const QString& file);
+  void resetCamera();
+  // True once the first show() has been followed by the resize that makes Xvfb draw.
+  bool viewReady() const { return view_ready_; }
+
+  // Puts the hand in a pre-grasp (thesis chromosome) or at a placement, updating its colour.
+  void setHandState(const std::vector<double>& state);
+  void setHandPose(const Eigen::Isometry3d& X_OH, const Eigen::VectorXd& dofs);
+  const Eigen::Isometry3d& handPose() const { return X_OH_; }
+  const Eigen::VectorXd& handDofs() const { return dofs_; }
+  bool handColliding() const { return colliding_; }
+
+  render::GraspScene* scene() const { return scene_.get(); }
+  std::shared_ptr<const GraspProblem> problem() const { return problem_; }
+  PlannerDialog* plannerDialog() const { return planner_; }
+  EigengraspDialog* eigengraspDialog() const { return eigengrasps_; }
+  SoQtExaminerViewer* viewer() const { return viewer_; }
+  SoTransformerDragger* dragger() const { return dragger_; }
+  QLabel* qualityLabel() const { return quality_; }
+  QAction* autoGraspAction() const { return auto_grasp_; }
+  QAction* qualityAction() const { return quality_action_; }
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
+  void showEvent(QShowEvent* event) override;
+
+ private:
+  void buildMenus();
+  void install(std::shared_ptr<const GraspProblem> problem, const QString& hand_spec,
+               const QString& object_spec);
+  void report(const QString& title, const QString& message);
+  void chooseHand();
+  void chooseObject();
+  void chooseSessionToLoad();
+  void chooseSessionToSave();
+  void chooseScreenshot();
+  void rememberRecent(const QString& key, const QString& spec);
+  void fillRecentMenu();
+  void onProgress(const PlanProgress& progress);
+  void onDragged();
+  void syncDragger();
+  void setDraggerActive(bool active);
+  void updateLabel(const QString& extra = {});
+  void showFinalGrasp(const FinalGrasp& grasp);
+  static void draggerMoved(void* self, SoDragger* dragger);
+
+  std::unique_ptr<GraspActions> grasp_actions_;
+  ErrorReporter reporter_;
+
+  std::shared_ptr<const GraspProblem> problem_;
+  std::unique_ptr<EvaluationScratch> scratch_;  // GUI-thread evaluations (collision colour)
+  std::unique_ptr<render::GraspScene> scene_;
+  QString hand_spec_, object_spec_;
+  Eigen::Isometry3d X_OH_ = Eigen::Isometry3d::Identity();
+  Eigen::VectorXd dofs_;
+  bool colliding_ = false;
+
+  SoQtExaminerViewer* viewer_ = nullptr;
+  SoSeparator* viewer_root_ = nullptr;  // camera, scene, dragger
+  SoPerspectiveCamera* camera_ = nullptr;
+  SoSeparator* scene_slot_ = nullptr;
+  SoSwitch* dragger_switch_ = nullptr;
+  SoTransformerDragger* dragger_ = nullptr;
+  bool syncing_dragger_ = false;
+  bool view_ready_ = false;
+  bool nudged_ = false;
+
+  PlannerDialog* planner_ = nullptr;
+  EigengraspDialog* eigengrasps_ = nullptr;
+  QMenu* recent_menu_ = nullptr;
+  QAction* show_virtual_ = nullptr;
+  QAction* show_cones_ = nullptr;
+  QAction* show_population_ = nullptr;
+  QAction* move_hand_ = nullptr;
+  QAction* auto_grasp_ = nullptr;
+  QAction* quality_action_ = nullptr;
+  QLabel* quality_ = nullptr;
+  QLabel* hand_status_ = nullptr;
+};
+
+}  // namespace evograsp::ui

@@ -1,0 +1,17 @@
+# QTest suites of the GUI. Each runs through run-gui-test.sh (Xvfb when DISPLAY is unset,
+# always under a timeout). They share one lock: parallel `xvfb-run -a` can race for a display.
+set(EVOGRASP_GUI_TEST_RUNNER "${CMAKE_CURRENT_SOURCE_DIR}/run-gui-test.sh")
+
+function(evograsp_gui_test name)
+  add_executable(${name} ${name}.cpp TestSupport.cpp)
+  set_target_properties(${name} PROPERTIES AUTOMOC ON)
+  target_link_libraries(${name} PRIVATE evograsp_ui Qt5::Test evograsp_warnings)
+  target_link_options(${name} PRIVATE "LINKER:--as-needed")  # no OSMesa next to GLX
+  target_compile_definitions(${name} PRIVATE EVOGRASP_GUI_EXE="$<TARGET_FILE:evograsp>")
+  add_dependencies(${name} evograsp)
+  add_test(NAME ui.${name} COMMAND "${EVOGRASP_GUI_TEST_RUNNER}" "$<TARGET_FILE:${name}>")
+  set_tests_properties(ui.${name} PROPERTIES TIMEOUT 320 RESOURCE_LOCK xvfb)
+endfunction()
+
+evograsp_gui_test(MainWindow_test)
+evograsp_gui_test(Launch_test)

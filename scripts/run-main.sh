@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The README's main job after a build: the GUI on the Barrett hand and the glass with the
-# thesis defaults when a display exists, the headless CLI otherwise (ssh, CI, containers).
+# thesis defaults when a display exists; otherwise (ssh, CI, containers) the same plan headless:
+# the GA with the thesis defaults, its result as JSON, and the best pre-grasp drawn to a PNG.
 # Run from the repository root; BUILD_DIR overrides build/.
 set -euo pipefail
 build="${BUILD_DIR:-build}"
@@ -9,10 +10,9 @@ if [ -n "${DISPLAY:-}" ] && [ -x "$build/app/evograsp" ]; then
   exec "$build/app/evograsp" --hand barrett --object glass "$@"
 fi
 
-echo "run-main: no display (DISPLAY is unset); running the headless job instead" >&2
+echo "run-main: no display (DISPLAY is unset); planning headless instead" >&2
 cli="$build/app/evograsp-cli"
-# `render` (headless OSMesa) arrives with render/; older builds only have `info`.
-if "$cli" help 2>&1 | grep -q '^  render '; then
-  exec "$cli" render --hand barrett --object glass --out barrett-glass.png
-fi
-exec "$cli" info --hand barrett --object glass
+"$cli" plan --hand barrett --object glass --threads 0 --out barrett-glass-plan.json > /dev/null
+"$cli" render --hand barrett --object glass --session barrett-glass-plan.json \
+  --out barrett-glass.png
+echo "run-main: wrote barrett-glass-plan.json and barrett-glass.png" >&2

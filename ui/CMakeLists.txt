@@ -4,6 +4,7 @@ find_package(Qt5 REQUIRED COMPONENTS Widgets OpenGL Charts Test)
 find_package(SoQt REQUIRED)
 
 add_library(evograsp_ui STATIC
+  CoreGraspActions.cpp
   EigengraspDialog.cpp
   Launch.cpp
   MainWindow.cpp

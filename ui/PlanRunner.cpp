@@ -1,5 +1,7 @@
 #include "ui/PlanRunner.h"
 
+#include "core/grasp/FinalGrasp.h"
+
 #include <QThread>
 #include <algorithm>
 #include <chrono>
@@ -116,12 +118,15 @@ void PlanRunner::run(std::shared_ptr<const GraspProblem> problem, PlannerSetting
   Outcome outcome;
   try {
     // The same core classes, with the same parameter mapping, as `evograsp-cli plan`.
-    ContactEnergyObjective objective(*problem);
+    ContactEnergyObjective contact_objective(*problem);
+    FinalGraspObjective final_objective(*problem);
+    Objective& objective = settings.energy == "final" ? static_cast<Objective&>(final_objective)
+                                                      : static_cast<Objective&>(contact_objective);
     const SearchSpace& space = problem->space();
     const double radius = problem->object().max_radius;
     const Termination termination = settings.termination();
-    if (settings.energy != "contact")
-      throw InvalidArgument("the final-grasp energy Q_final needs the final-grasp module");
+    if (settings.energy != "contact" && settings.energy != "final")
+      throw InvalidArgument("unknown energy '" + settings.energy + "'");
     switch (settings.planner) {
       case PlannerKind::Genetic: {
         GeneticParameters p = settings.genetic;

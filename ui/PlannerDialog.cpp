@@ -357,8 +357,10 @@ void PlannerDialog::updateControls() {
 void PlannerDialog::setFinalGraspAvailable(bool available) {
   final_grasp_available_ = available;
   if (auto* model = qobject_cast<QStandardItemModel*>(energy_->model())) {
-    // Q_final as a planner energy also needs the planner side (an Objective), not just the seam.
-    model->item(1)->setEnabled(false);
+    // Q_final as a planner energy comes with the same final-grasp module as the seam.
+    model->item(1)->setEnabled(available);
+    model->item(1)->setToolTip(available ? tr("Plan on the final grasp's −(100ε + 30ν)")
+                                         : tr(kNeedsFinalGrasp));
   }
   updateControls();
 }

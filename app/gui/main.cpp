@@ -2,6 +2,7 @@
 #include <QApplication>
 #include <iostream>
 
+#include "ui/CoreGraspActions.h"
 #include "ui/Launch.h"
 #include "ui/MainWindow.h"
 
@@ -22,7 +23,7 @@ int main(int argc, char** argv) {
     return 2;
   }
 
-  evograsp::ui::MainWindow window;
+  evograsp::ui::MainWindow window(std::make_unique<evograsp::ui::CoreGraspActions>());
   evograsp::ui::ScriptedLaunch launch(window, options);
   if (!launch.load()) return 1;
   int exit_code = 0;

@@ -78,10 +78,10 @@ nlohmann::json curvesJson(const PerformanceCurves& c) {
 }  // namespace
 
 nlohmann::json runPlan(const CommandLine& args) {
-  args.accept({"hand", "object", "scale", "planner", "population", "generations", "steps",
-               "evaluations", "time-limit", "pc", "pm", "alpha", "sampling", "mutation",
-               "k-sigma", "seed", "threads", "energy", "out", "random", "best-size", "range",
-               "target-energy"});
+  args.accept({"hand",     "object",      "scale",      "planner", "population",   "generations",
+               "steps",    "evaluations", "time-limit", "pc",      "pm",           "alpha",
+               "sampling", "mutation",    "k-sigma",    "seed",    "threads",      "energy",
+               "out",      "random",      "best-size",  "range",   "target-energy"});
   const std::string planner = args.get("planner").value_or("ga");
   if (planner != "ga" && planner != "sa" && planner != "random")
     throw UsageError{"--planner must be ga, sa or random, got '" + planner + "'"};
@@ -103,10 +103,11 @@ nlohmann::json runPlan(const CommandLine& args) {
   if (const auto t = args.number("target-energy")) termination.target_energy = *t;
   if (termination.max_generations < 0 || termination.max_steps < 0 ||
       termination.max_evaluations < 0 || termination.time_limit_s < 0)
-    throw InvalidArgument("limits (--generations, --steps, --evaluations, --time-limit) must not "
-                          "be negative");
-  const bool limited = termination.max_generations || termination.max_evaluations ||
-                       termination.time_limit_s > 0;
+    throw InvalidArgument(
+        "limits (--generations, --steps, --evaluations, --time-limit) must not "
+        "be negative");
+  const bool limited =
+      termination.max_generations || termination.max_evaluations || termination.time_limit_s > 0;
   const int threads = static_cast<int>(args.integer("threads").value_or(1));
   const auto best_size = static_cast<std::size_t>(args.integer("best-size").value_or(20));
 
@@ -168,7 +169,8 @@ nlohmann::json runPlan(const CommandLine& args) {
     p.threads = threads;
     p.random = random;
     p.best_list_size = best_size;
-    parameters = {{"samples", termination.max_evaluations ? termination.max_evaluations : p.samples}};
+    parameters = {
+        {"samples", termination.max_evaluations ? termination.max_evaluations : p.samples}};
     RandomPlanner rp(space, objective, p, termination, radius);
     result = rp.run(static_cast<std::uint64_t>(seed), &progress);
   }
@@ -190,23 +192,24 @@ nlohmann::json runPlan(const CommandLine& args) {
                     {"pose", poseJson(space.handPose(s.state.data()))},
                     {"dofs", vectorJson(dofs)}});
   }
-  nlohmann::json out = {{"planner", result.planner},
-                        {"hand", problem->hand().name},
-                        {"object", problem->object().name},
-                        {"parameters", parameters},
-                        {"seed", result.seed},
-                        {"evaluations", result.evaluations},
-                        {"illegal_repeats", result.illegal_repeats},
-                        {"capped_repeats", result.capped_repeats},
-                        {"generations", result.generations},
-                        {"seconds", result.seconds},
-                        {"stop_reason", toString(result.stop_reason)},
-                        {"best_energy", result.best.empty() ? nlohmann::json(nullptr)
-                                                            : nlohmann::json(result.best[0].energy)},
-                        {"best", best},
-                        {"curves", curvesJson(result.curves)}};
-  std::cerr << "done: " << result.evaluations << " evaluations in " << result.seconds
-            << " s, best " << (result.best.empty() ? 0.0 : result.best[0].energy) << "\n";
+  nlohmann::json out = {
+      {"planner", result.planner},
+      {"hand", problem->hand().name},
+      {"object", problem->object().name},
+      {"parameters", parameters},
+      {"seed", result.seed},
+      {"evaluations", result.evaluations},
+      {"illegal_repeats", result.illegal_repeats},
+      {"capped_repeats", result.capped_repeats},
+      {"generations", result.generations},
+      {"seconds", result.seconds},
+      {"stop_reason", toString(result.stop_reason)},
+      {"best_energy",
+       result.best.empty() ? nlohmann::json(nullptr) : nlohmann::json(result.best[0].energy)},
+      {"best", best},
+      {"curves", curvesJson(result.curves)}};
+  std::cerr << "done: " << result.evaluations << " evaluations in " << result.seconds << " s, best "
+            << (result.best.empty() ? 0.0 : result.best[0].energy) << "\n";
   if (const auto file = args.get("out")) {
     std::ofstream f(*file);
     if (!f) throw Error(*file + ": cannot write the plan result");

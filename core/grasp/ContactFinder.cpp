@@ -109,7 +109,9 @@ double closestPointsTriangles(const Eigen::Vector3d& a0, const Eigen::Vector3d& 
   return best;
 }
 
-bool objectMeshInverted(const ObjectModel& object) { return signedVolume(object.mesh) < 0; }
+bool objectMeshInverted(const ObjectModel& object) {
+  return signedVolume(object.mesh) < 0;
+}
 
 std::vector<GraspContact> findContacts(const GraspProblem& problem, const Eigen::Isometry3d& X_OH,
                                        const std::vector<Eigen::Isometry3d>& X_HL,
@@ -129,26 +131,27 @@ std::vector<GraspContact> findContacts(const GraspProblem& problem, const Eigen:
     const Eigen::Isometry3d X_OL = X_OH * X_HL[static_cast<std::size_t>(l)];
     if (col.linkDistanceLowerBound(l, X_OL, field) > thr) continue;
     candidates.clear();
-    col.linkTree(l).forEachTriangleNear(X_OL, field, thr, [&](const Eigen::Vector3d& p0,
-                                                              const Eigen::Vector3d& p1,
-                                                              const Eigen::Vector3d& p2) {
-      const Eigen::Vector3d lo = p0.cwiseMin(p1).cwiseMin(p2).array() - thr;
-      const Eigen::Vector3d hi = p0.cwiseMax(p1).cwiseMax(p2).array() + thr;
-      bins.forEachNear(lo, hi, [&](int o) {
-        Eigen::Vector3d on_link, on_object;
-        const double d = closestPointsTriangles(p0, p1, p2, bins.corner(o, 0), bins.corner(o, 1),
-                                                bins.corner(o, 2), on_link, on_object);
-        if (d > thr) return true;
-        Eigen::Vector3d outward = orientation * faceNormal(bins, o);
-        // The joining line is GraspIt!'s normal; it is only meaningful when the points differ.
-        if (d > 1e-6) {
-          const Eigen::Vector3d line = (on_link - on_object) / d;
-          outward = line.dot(outward) >= 0 ? line : Eigen::Vector3d(-line);
-        }
-        candidates.push_back({on_link, on_object, outward, d});
-        return true;
-      });
-    });
+    col.linkTree(l).forEachTriangleNear(
+        X_OL, field, thr,
+        [&](const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, const Eigen::Vector3d& p2) {
+          const Eigen::Vector3d lo = p0.cwiseMin(p1).cwiseMin(p2).array() - thr;
+          const Eigen::Vector3d hi = p0.cwiseMax(p1).cwiseMax(p2).array() + thr;
+          bins.forEachNear(lo, hi, [&](int o) {
+            Eigen::Vector3d on_link, on_object;
+            const double d =
+                closestPointsTriangles(p0, p1, p2, bins.corner(o, 0), bins.corner(o, 1),
+                                       bins.corner(o, 2), on_link, on_object);
+            if (d > thr) return true;
+            Eigen::Vector3d outward = orientation * faceNormal(bins, o);
+            // The joining line is GraspIt!'s normal; it is only meaningful when the points differ.
+            if (d > 1e-6) {
+              const Eigen::Vector3d line = (on_link - on_object) / d;
+              outward = line.dot(outward) >= 0 ? line : Eigen::Vector3d(-line);
+            }
+            candidates.push_back({on_link, on_object, outward, d});
+            return true;
+          });
+        });
     if (candidates.empty()) continue;
 
     // One contact per 3 mm region of both bodies: the closest candidate stands for it.

@@ -9,8 +9,8 @@
 namespace evograsp {
 
 struct ContactFinderOptions {
-  double threshold_mm = 0.2;        // GraspIt!'s Contact::THRESHOLD
-  double duplicate_mm = 3.0;        // candidates this close on both bodies are one contact
+  double threshold_mm = 0.2;          // GraspIt!'s Contact::THRESHOLD
+  double duplicate_mm = 3.0;          // candidates this close on both bodies are one contact
   double same_normal_dot = 1 - 1e-3;  // normals this parallel form one contact patch
   // Soft fingers where a body is elastic (the HumanHand's rubber tips); off reproduces
   // GraspIt!'s quality settings of autograsp_quality.json (point contacts everywhere).

@@ -10,7 +10,8 @@ FinalGrasp evaluateFinalGrasp(const GraspProblem& problem, const Eigen::Isometry
   f.grasp = executeGrasp(problem, X_OH, dofs, options.execution, scratch);
   if (!f.grasp.pre_grasp_collides) {
     f.contacts = findContacts(problem, f.grasp.X_OH, f.grasp.X_HL, options.contacts);
-    f.quality = wrench_space.evaluate(f.contacts, problem.object().cog, problem.object().max_radius);
+    f.quality = wrench_space.evaluate(f.contacts, problem.object().cog, problem.object().max_radius,
+                                      options.volume);
   } else {
     f.quality.note = f.grasp.note;
   }

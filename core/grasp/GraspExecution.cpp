@@ -94,7 +94,8 @@ class Closer {
     for (int d = 0; d < dofs; ++d) {
       const Dof& dof = hand_.dofs[static_cast<std::size_t>(d)];
       velocity_[static_cast<std::size_t>(d)] = dof.default_velocity * o.speed_factor * 0.01;
-      target_[static_cast<std::size_t>(d)] = velocity_[static_cast<std::size_t>(d)] >= 0 ? dof.max : dof.min;
+      target_[static_cast<std::size_t>(d)] =
+          velocity_[static_cast<std::size_t>(d)] >= 0 ? dof.max : dof.min;
     }
     stopped_.assign(static_cast<std::size_t>(hand_.jointCount()), false);
     link_stopped_.assign(static_cast<std::size_t>(hand_.linkCount()), false);
@@ -111,7 +112,8 @@ class Closer {
       const double speed = maxPointSpeed(q);
       double safe = kInfinity;
       for (int l = 0; l < hand_.linkCount(); ++l) {
-        if (link_speed_[static_cast<std::size_t>(l)] <= 0 || !p_.collision().linkCollides(l)) continue;
+        if (link_speed_[static_cast<std::size_t>(l)] <= 0 || !p_.collision().linkCollides(l))
+          continue;
         const double bound = p_.collision().linkDistanceLowerBound(
             l, g_.X_OH * s_.hand.X_HL[static_cast<std::size_t>(l)], p_.distanceField());
         safe = std::min(safe, (bound - 0.5 * o_.gap_mm) / link_speed_[static_cast<std::size_t>(l)]);
@@ -153,7 +155,8 @@ class Closer {
       if (v == 0.0 || !dofActive(d)) continue;
       for (int j : dof.joints)
         if (!stopped_[static_cast<std::size_t>(j)])
-          joint_rate_[static_cast<std::size_t>(j)] = hand_.joints[static_cast<std::size_t>(j)].ratio * v;
+          joint_rate_[static_cast<std::size_t>(j)] =
+              hand_.joints[static_cast<std::size_t>(j)].ratio * v;
     }
   }
 
@@ -161,10 +164,12 @@ class Closer {
     const Dof& dof = hand_.dofs[static_cast<std::size_t>(d)];
     const double x = s_.hand.dof_values[d];
     const double v = velocity_[static_cast<std::size_t>(d)];
-    if ((v > 0 && x >= target_[static_cast<std::size_t>(d)]) || (v < 0 && x <= target_[static_cast<std::size_t>(d)]))
+    if ((v > 0 && x >= target_[static_cast<std::size_t>(d)]) ||
+        (v < 0 && x <= target_[static_cast<std::size_t>(d)]))
       return false;
     bool any_free = false, any_stopped = false;
-    for (int j : dof.joints) (stopped_[static_cast<std::size_t>(j)] ? any_stopped : any_free) = true;
+    for (int j : dof.joints)
+      (stopped_[static_cast<std::size_t>(j)] ? any_stopped : any_free) = true;
     // A rigid coupling stops as a whole; a breakaway one goes on while a joint is free.
     return dof.type == DofType::Breakaway ? any_free : !any_stopped;
   }
@@ -216,11 +221,13 @@ class Closer {
   void advance(const Eigen::VectorXd& q0, const Eigen::VectorXd& x0, double t) {
     Eigen::VectorXd& q = s_.hand.joint_values;
     Eigen::VectorXd& x = s_.hand.dof_values;
-    for (int j = 0; j < hand_.jointCount(); ++j) q[j] = q0[j] + joint_rate_[static_cast<std::size_t>(j)] * t;
+    for (int j = 0; j < hand_.jointCount(); ++j)
+      q[j] = q0[j] + joint_rate_[static_cast<std::size_t>(j)] * t;
     for (int d = 0; d < hand_.dofCount(); ++d) {
       const double v = velocity_[static_cast<std::size_t>(d)];
       x[d] = x0[d] + (v != 0.0 && dofMoving(d) ? v * t : 0.0);
-      x[d] = v > 0 ? std::min(x[d], target_[static_cast<std::size_t>(d)]) : std::max(x[d], target_[static_cast<std::size_t>(d)]);
+      x[d] = v > 0 ? std::min(x[d], target_[static_cast<std::size_t>(d)])
+                   : std::max(x[d], target_[static_cast<std::size_t>(d)]);
     }
     forwardKinematics(hand_, s_.hand);
   }
@@ -243,7 +250,9 @@ class Closer {
         return false;
     }
     for (const auto& [a, b] : col.selfPairs()) {
-      if (link_speed_[static_cast<std::size_t>(a)] <= 0 && link_speed_[static_cast<std::size_t>(b)] <= 0) continue;
+      if (link_speed_[static_cast<std::size_t>(a)] <= 0 &&
+          link_speed_[static_cast<std::size_t>(b)] <= 0)
+        continue;
       if (col.linksCollide(a, b, s_.hand.X_HL, s_.collision)) return false;
     }
     return true;
@@ -255,7 +264,8 @@ class Closer {
     g_.stopped_links.push_back(l);
     const Link& link = hand_.links[static_cast<std::size_t>(l)];
     const Chain& chain = hand_.chains[static_cast<std::size_t>(link.chain)];
-    for (int j = chain.first_joint; j <= link.last_joint; ++j) stopped_[static_cast<std::size_t>(j)] = true;
+    for (int j = chain.first_joint; j <= link.last_joint; ++j)
+      stopped_[static_cast<std::size_t>(j)] = true;
   }
 
   // At the first blocked configuration: which moving links are in the way.
@@ -264,14 +274,16 @@ class Closer {
     bool any = false;
     for (int l = 0; l < hand_.linkCount(); ++l) {
       if (link_speed_[static_cast<std::size_t>(l)] <= 0) continue;
-      if (col.linkHitsObject(l, g_.X_OH * s_.hand.X_HL[static_cast<std::size_t>(l)], &p_.distanceField(),
-                             s_.collision)) {
+      if (col.linkHitsObject(l, g_.X_OH * s_.hand.X_HL[static_cast<std::size_t>(l)],
+                             &p_.distanceField(), s_.collision)) {
         stopLink(l);
         any = true;
       }
     }
     for (const auto& [a, b] : col.selfPairs()) {
-      if (link_speed_[static_cast<std::size_t>(a)] <= 0 && link_speed_[static_cast<std::size_t>(b)] <= 0) continue;
+      if (link_speed_[static_cast<std::size_t>(a)] <= 0 &&
+          link_speed_[static_cast<std::size_t>(b)] <= 0)
+        continue;
       if (col.linksCollide(a, b, s_.hand.X_HL, s_.collision)) {
         if (link_speed_[static_cast<std::size_t>(a)] > 0) stopLink(a);
         if (link_speed_[static_cast<std::size_t>(b)] > 0) stopLink(b);

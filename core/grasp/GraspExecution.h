@@ -12,10 +12,10 @@ struct GraspExecutionOptions {
   bool approach = true;
   double approach_distance_mm = 50.0;  // thesis §4.5: at most 50 mm along the approach direction
   bool close = true;
-  double speed_factor = 1.0;  // GraspIt!'s autoGrasp: a DOF steps 0.01·velocity·speed rad
-  int max_iterations = 500;   // GraspIt!'s failsafe, in those steps
-  double gap_mm = 0.1;        // moves end with the closest pair 0–0.1 mm apart
-  double exact_step_mm = 1.0;  // largest unchecked motion near the surface: no tunnelling
+  double speed_factor = 1.0;         // GraspIt!'s autoGrasp: a DOF steps 0.01·velocity·speed rad
+  int max_iterations = 500;          // GraspIt!'s failsafe, in those steps
+  double gap_mm = 0.1;               // moves end with the closest pair 0–0.1 mm apart
+  double exact_step_mm = 1.0;        // largest unchecked motion near the surface: no tunnelling
   double max_step_iterations = 5.0;  // self-collision has no distance bound: keep steps small
 };
 
@@ -29,7 +29,7 @@ struct ExecutedGrasp {
   bool pre_grasp_collides = false;  // nothing was moved
   bool approach_made_contact = false;
   double approach_mm = 0.0;
-  double close_iterations = 0.0;  // in GraspIt! autoGrasp steps
+  double close_iterations = 0.0;   // in GraspIt! autoGrasp steps
   std::vector<int> stopped_links;  // links stopped by contact while closing
   std::string note;
 };

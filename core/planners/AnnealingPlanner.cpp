@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/Errors.h"
+#include "core/planners/PlanSupport.h"
 
 namespace evograsp {
 
@@ -17,8 +18,7 @@ void validate(const AnnealingParameters& p, const SearchSpace& space) {
          std::to_string(p.max_steps));
   if (p.neighbour_tries < 1) fail("at least one neighbour try per step is needed");
   if (p.snapshot_every < 1) fail("snapshot interval must be positive");
-  for (const VariableRange& r : space.ranges())
-    if (!(r.max > r.min)) fail("search variable '" + r.name + "' has a zero-width range");
+  requireNonZeroRanges(space, "SA");
 }
 
 std::vector<double> AnnealingPlanner::jumps(const SearchSpace& space) {
@@ -67,7 +67,8 @@ double ingberStep(double T, Rng& rng) {
   return u < 0.5 ? -y : y;
 }
 
-PlanResult AnnealingPlanner::run(std::uint64_t seed, PlanObserver* observer, const StopToken* stop) {
+PlanResult AnnealingPlanner::run(std::uint64_t seed, PlanObserver* observer,
+                                 const StopToken* stop) {
   const AnnealingParameters& P = parameters_;
   const RunClock clock;
   const int dim = space_.size();
@@ -119,8 +120,7 @@ PlanResult AnnealingPlanner::run(std::uint64_t seed, PlanObserver* observer, con
     }
     if ((stop && stop->stopRequested()) ||
         (termination_.time_limit_s > 0 && clock.elapsed() >= termination_.time_limit_s)) {
-      result.stop_reason = (stop && stop->stopRequested()) ? StopReason::StopRequested
-                                                           : StopReason::TimeLimit;
+      result.stop_reason = interruptedReason(stop);
       break;
     }
     const double kd = static_cast<double>(k);

@@ -6,6 +6,7 @@
 
 #include "core/Errors.h"
 #include "core/parallel/ThreadPool.h"
+#include "core/planners/PlanSupport.h"
 
 namespace evograsp {
 
@@ -30,8 +31,7 @@ void validate(const GeneticParameters& p, const SearchSpace& space) {
   if (p.max_illegal_redraws < 1 || p.max_initial_attempts < 1)
     fail("redraw limits must be positive");
   if (p.best_list_size < 1) fail("the best list needs room for at least one state");
-  for (const VariableRange& r : space.ranges())
-    if (!(r.max > r.min)) fail("search variable '" + r.name + "' has a zero-width range");
+  requireNonZeroRanges(space, "GA");
 }
 
 namespace {
@@ -83,27 +83,13 @@ PlanResult GeneticPlanner::run(std::uint64_t seed, PlanObserver* observer, const
   // Initial population: uniformly random legal individuals.
   std::atomic<bool> impossible{false};
   pool.parallelFor(static_cast<std::size_t>(total), [&](std::size_t b, std::size_t e, int w) {
-    for (std::size_t i = b; i < e; ++i) {
+    for (std::size_t i = b; i < e && !impossible && !aborted; ++i) {
       Rng rng = Rng::stream(seed, P.random, 0, i);
-      double* genes = population.data() + i * d;
-      long attempts = 0;
-      for (;;) {
-        for (int k = 0; k < dim; ++k) genes[k] = rng.uniform(space_.range(k).min, space_.range(k).max);
-        const Evaluation ev = objective_.evaluate(genes, w);
-        if (ev.legal) {
-          energies[i] = ev.energy;
-          break;
-        }
-        ++repeats[i];
-        if (++attempts >= P.max_initial_attempts || impossible) {
-          impossible = true;
-          return;
-        }
-        if ((attempts & 63) == 0 && outOfTime()) {
-          aborted = true;
-          return;
-        }
-      }
+      const DrawOutcome o =
+          drawLegalUniform(space_, objective_, w, rng, P.max_initial_attempts, outOfTime,
+                           population.data() + i * d, energies[i], repeats[i]);
+      if (o == DrawOutcome::Impossible) impossible = true;
+      if (o == DrawOutcome::Interrupted) aborted = true;
     }
   });
   for (long r : repeats) result.illegal_repeats += r;
@@ -112,8 +98,7 @@ PlanResult GeneticPlanner::run(std::uint64_t seed, PlanObserver* observer, const
                           " uniformly random states; the hand may always touch the object in "
                           "this search space");
   if (aborted) {
-    result.stop_reason = (stop && stop->stopRequested()) ? StopReason::StopRequested
-                                                         : StopReason::TimeLimit;
+    result.stop_reason = interruptedReason(stop);
     result.seconds = clock.elapsed();
     return result;
   }
@@ -129,12 +114,14 @@ PlanResult GeneticPlanner::run(std::uint64_t seed, PlanObserver* observer, const
     });
     for (int k = 0; k < GeneticParameters::kElitists; ++k) {
       const auto i = static_cast<std::size_t>(order[static_cast<std::size_t>(k)]);
-      elite.push_back({energies[i], std::vector<double>(population.begin() + static_cast<long>(i * d),
-                                                        population.begin() + static_cast<long>((i + 1) * d))});
+      elite.push_back(
+          {energies[i], std::vector<double>(population.begin() + static_cast<long>(i * d),
+                                            population.begin() + static_cast<long>((i + 1) * d))});
     }
   }
   for (int i = 0; i < total; ++i)
-    best.offer(energies[static_cast<std::size_t>(i)], population.data() + static_cast<std::size_t>(i) * d);
+    best.offer(energies[static_cast<std::size_t>(i)],
+               population.data() + static_cast<std::size_t>(i) * d);
   result.curves.record(result.evaluations, *std::min_element(energies.begin(), energies.end()),
                        elite[0].energy);
 
@@ -154,7 +141,8 @@ PlanResult GeneticPlanner::run(std::uint64_t seed, PlanObserver* observer, const
   };
   // Generation 0's population has its two best anywhere; put them last like every later one.
   for (int k = 0; k < GeneticParameters::kElitists; ++k) {
-    std::copy(elite[static_cast<std::size_t>(k)].genes.begin(), elite[static_cast<std::size_t>(k)].genes.end(),
+    std::copy(elite[static_cast<std::size_t>(k)].genes.begin(),
+              elite[static_cast<std::size_t>(k)].genes.end(),
               population.begin() + static_cast<long>(static_cast<std::size_t>(n + k) * d));
     energies[static_cast<std::size_t>(n + k)] = elite[static_cast<std::size_t>(k)].energy;
   }
@@ -179,8 +167,7 @@ PlanResult GeneticPlanner::run(std::uint64_t seed, PlanObserver* observer, const
       break;
     }
     if (outOfTime()) {
-      result.stop_reason = (stop && stop->stopRequested()) ? StopReason::StopRequested
-                                                           : StopReason::TimeLimit;
+      result.stop_reason = interruptedReason(stop);
       break;
     }
     ++generation;
@@ -195,8 +182,9 @@ PlanResult GeneticPlanner::run(std::uint64_t seed, PlanObserver* observer, const
         const double* parents[2] = {
             population.data() + static_cast<std::size_t>(mating_pool[2 * pair]) * d,
             population.data() + static_cast<std::size_t>(mating_pool[2 * pair + 1]) * d};
-        const double parent_energy[2] = {energies[static_cast<std::size_t>(mating_pool[2 * pair])],
-                                         energies[static_cast<std::size_t>(mating_pool[2 * pair + 1])]};
+        const double parent_energy[2] = {
+            energies[static_cast<std::size_t>(mating_pool[2 * pair])],
+            energies[static_cast<std::size_t>(mating_pool[2 * pair + 1])]};
         for (std::size_t c = 0; c < 2; ++c) {
           const std::size_t slot = 2 * pair + c;
           double* child = children.data() + slot * d;
@@ -237,8 +225,7 @@ PlanResult GeneticPlanner::run(std::uint64_t seed, PlanObserver* observer, const
     for (long r : repeats) result.illegal_repeats += r;
     if (aborted) {
       // The unfinished generation is dropped; everything found before stays.
-      result.stop_reason = (stop && stop->stopRequested()) ? StopReason::StopRequested
-                                                           : StopReason::TimeLimit;
+      result.stop_reason = interruptedReason(stop);
       --generation;
       break;
     }
@@ -247,11 +234,13 @@ PlanResult GeneticPlanner::run(std::uint64_t seed, PlanObserver* observer, const
 
     // Survivors: the children, then the two best of {old elitists, children}.
     for (int i = 0; i < n; ++i)
-      best.offer(child_energies[static_cast<std::size_t>(i)], children.data() + static_cast<std::size_t>(i) * d);
+      best.offer(child_energies[static_cast<std::size_t>(i)],
+                 children.data() + static_cast<std::size_t>(i) * d);
     std::vector<int> order(static_cast<std::size_t>(n));
     for (int i = 0; i < n; ++i) order[static_cast<std::size_t>(i)] = i;
     std::partial_sort(order.begin(), order.begin() + 2, order.end(), [&](int a, int b) {
-      return child_energies[static_cast<std::size_t>(a)] < child_energies[static_cast<std::size_t>(b)];
+      return child_energies[static_cast<std::size_t>(a)] <
+             child_energies[static_cast<std::size_t>(b)];
     });
     const double generation_best = child_energies[static_cast<std::size_t>(order[0])];
     for (int k = 0; k < 2; ++k) {
@@ -270,7 +259,8 @@ PlanResult GeneticPlanner::run(std::uint64_t seed, PlanObserver* observer, const
     std::copy(children.begin(), children.end(), population.begin());
     std::copy(child_energies.begin(), child_energies.end(), energies.begin());
     for (int k = 0; k < GeneticParameters::kElitists; ++k) {
-      std::copy(elite[static_cast<std::size_t>(k)].genes.begin(), elite[static_cast<std::size_t>(k)].genes.end(),
+      std::copy(elite[static_cast<std::size_t>(k)].genes.begin(),
+                elite[static_cast<std::size_t>(k)].genes.end(),
                 population.begin() + static_cast<long>(static_cast<std::size_t>(n + k) * d));
       energies[static_cast<std::size_t>(n + k)] = elite[static_cast<std::size_t>(k)].energy;
     }

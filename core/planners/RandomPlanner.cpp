@@ -5,6 +5,7 @@
 
 #include "core/Errors.h"
 #include "core/parallel/ThreadPool.h"
+#include "core/planners/PlanSupport.h"
 
 namespace evograsp {
 
@@ -19,10 +20,7 @@ RandomPlanner::RandomPlanner(const SearchSpace& space, Objective& objective,
   if (termination_.max_evaluations > 0) parameters_.samples = termination_.max_evaluations;
   if (parameters_.samples < 1) throw InvalidArgument("random planner: samples must be positive");
   if (parameters_.batch < 1) throw InvalidArgument("random planner: batch must be positive");
-  for (const VariableRange& r : space.ranges())
-    if (!(r.max > r.min))
-      throw InvalidArgument("random planner: search variable '" + r.name +
-                            "' has a zero-width range");
+  requireNonZeroRanges(space, "random planner");
 }
 
 PlanResult RandomPlanner::run(std::uint64_t seed, PlanObserver* observer, const StopToken* stop) {
@@ -57,34 +55,20 @@ PlanResult RandomPlanner::run(std::uint64_t seed, PlanObserver* observer, const 
       break;
     }
     if (outOfTime()) {
-      result.stop_reason = (stop && stop->stopRequested()) ? StopReason::StopRequested
-                                                           : StopReason::TimeLimit;
+      result.stop_reason = interruptedReason(stop);
       break;
     }
     const std::size_t count =
         std::min<std::size_t>(batch, static_cast<std::size_t>(P.samples - result.evaluations));
     std::fill(repeats.begin(), repeats.end(), 0);
     pool.parallelFor(count, [&](std::size_t begin, std::size_t end, int w) {
-      for (std::size_t i = begin; i < end && !aborted; ++i) {
+      for (std::size_t i = begin; i < end && !aborted && !impossible; ++i) {
         Rng rng = Rng::stream(seed, P.random, static_cast<std::uint64_t>(b), i);
-        double* s = states.data() + i * d;
-        for (long attempt = 0;; ++attempt) {
-          for (int k = 0; k < dim; ++k) s[k] = rng.uniform(space_.range(k).min, space_.range(k).max);
-          const Evaluation ev = objective_.evaluate(s, w);
-          if (ev.legal) {
-            energies[i] = ev.energy;
-            break;
-          }
-          ++repeats[i];
-          if (attempt >= P.max_attempts_per_sample) {
-            impossible = true;
-            return;
-          }
-          if ((attempt & 63) == 63 && outOfTime()) {
-            aborted = true;
-            return;
-          }
-        }
+        const DrawOutcome o =
+            drawLegalUniform(space_, objective_, w, rng, P.max_attempts_per_sample, outOfTime,
+                             states.data() + i * d, energies[i], repeats[i]);
+        if (o == DrawOutcome::Impossible) impossible = true;
+        if (o == DrawOutcome::Interrupted) aborted = true;
       }
     });
     for (long r : repeats) result.illegal_repeats += r;
@@ -92,8 +76,7 @@ PlanResult RandomPlanner::run(std::uint64_t seed, PlanObserver* observer, const 
       throw InvalidArgument("random planner: no legal state in " +
                             std::to_string(P.max_attempts_per_sample) + " uniform draws");
     if (aborted) {
-      result.stop_reason = (stop && stop->stopRequested()) ? StopReason::StopRequested
-                                                           : StopReason::TimeLimit;
+      result.stop_reason = interruptedReason(stop);
       break;
     }
     result.evaluations += static_cast<long>(count);

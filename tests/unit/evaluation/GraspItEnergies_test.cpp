@@ -10,19 +10,11 @@
 #include "core/evaluation/PreGraspEvaluator.h"
 #include "core/io/HandLoader.h"
 #include "core/io/ObjectLoader.h"
+#include "support/GraspItJson.h"
 #include "support/TestPaths.h"
 
 namespace evograsp {
 namespace {
-
-Eigen::Isometry3d poseFrom(const nlohmann::json& pose) {
-  const auto& t = pose["t_mm"];
-  const auto& q = pose["q_wxyz"];
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
-  X.translation() = Eigen::Vector3d(t[0], t[1], t[2]);
-  return X;
-}
 
 TEST(GraspItEnergies, BestStatesOfGraspItsAnnealerAreReproduced) {
   EVOGRASP_REQUIRE_SHARED_MODELS();
@@ -39,7 +31,7 @@ TEST(GraspItEnergies, BestStatesOfGraspItsAnnealerAreReproduced) {
     EvaluationScratch scratch(problem);
     for (const auto& run : combination["runs"]) {
       const auto& best = run["best_state"];
-      const Eigen::Isometry3d X_OH = poseFrom(best["palm_pose_in_object"]);
+      const Eigen::Isometry3d X_OH = test::poseFromJson(best["palm_pose_in_object"]);
       const auto dofs = best["dof_rad"].get<std::vector<double>>();
       const Eigen::Map<const Eigen::VectorXd> q(dofs.data(), static_cast<Eigen::Index>(dofs.size()));
       const Evaluation e = evaluatePose(problem, X_OH, q, scratch);

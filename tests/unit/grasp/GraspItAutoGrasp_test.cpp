@@ -10,19 +10,11 @@
 #include "core/grasp/FinalGrasp.h"
 #include "core/io/HandLoader.h"
 #include "core/io/ObjectLoader.h"
+#include "support/GraspItJson.h"
 #include "support/TestPaths.h"
 
 namespace evograsp {
 namespace {
-
-Eigen::Isometry3d poseFrom(const nlohmann::json& pose) {
-  const auto& t = pose["t_mm"];
-  const auto& q = pose["q_wxyz"];
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
-  X.translation() = Eigen::Vector3d(t[0], t[1], t[2]);
-  return X;
-}
 
 TEST(GraspItAutoGrasp, ForceClosureAndEpsilonAgree) {
   EVOGRASP_REQUIRE_SHARED_MODELS();
@@ -49,7 +41,7 @@ TEST(GraspItAutoGrasp, ForceClosureAndEpsilonAgree) {
       const auto pre = g["pre_dof_rad"].get<std::vector<double>>();
       const Eigen::Map<const Eigen::VectorXd> dofs(pre.data(),
                                                    static_cast<Eigen::Index>(pre.size()));
-      const FinalGrasp f = evaluateFinalGrasp(problem, poseFrom(g["pre_palm_pose_in_object"]), dofs,
+      const FinalGrasp f = evaluateFinalGrasp(problem, test::poseFromJson(g["pre_palm_pose_in_object"]), dofs,
                                               options, scratch, gws);
       const bool theirs = g["force_closure"].get<bool>();
       ++compared;

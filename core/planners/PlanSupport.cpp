@@ -1,0 +1,30 @@
+#include "core/planners/PlanSupport.h"
+
+#include "core/Errors.h"
+
+namespace evograsp {
+
+void requireNonZeroRanges(const SearchSpace& space, const std::string& who) {
+  for (const VariableRange& r : space.ranges())
+    if (!(r.max > r.min))
+      throw InvalidArgument(who + ": search variable '" + r.name + "' has a zero-width range");
+}
+
+DrawOutcome drawLegalUniform(const SearchSpace& space, Objective& objective, int worker, Rng& rng,
+                             long max_attempts, const std::function<bool()>& interrupted,
+                             double* genes, double& energy, long& repeats) {
+  for (long attempt = 1;; ++attempt) {
+    for (int k = 0; k < space.size(); ++k)
+      genes[k] = rng.uniform(space.range(k).min, space.range(k).max);
+    const Evaluation ev = objective.evaluate(genes, worker);
+    if (ev.legal) {
+      energy = ev.energy;
+      return DrawOutcome::Legal;
+    }
+    ++repeats;
+    if (attempt >= max_attempts) return DrawOutcome::Impossible;
+    if ((attempt & 63) == 0 && interrupted()) return DrawOutcome::Interrupted;
+  }
+}
+
+}  // namespace evograsp

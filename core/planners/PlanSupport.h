@@ -1,0 +1,31 @@
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include "core/planners/Objective.h"
+#include "core/planners/PlanTypes.h"
+#include "core/random/Random.h"
+
+namespace evograsp {
+
+// Pieces every planner needs the same way.
+
+// Throws InvalidArgument ("<who>: search variable 'x' has a zero-width range").
+void requireNonZeroRanges(const SearchSpace& space, const std::string& who);
+
+// Why a run ended early: the stop request when there was one, else the time limit.
+inline StopReason interruptedReason(const StopToken* stop) {
+  return stop && stop->stopRequested() ? StopReason::StopRequested : StopReason::TimeLimit;
+}
+
+enum class DrawOutcome { Legal, Impossible, Interrupted };
+
+// Draws uniform states into `genes` until one is legal (its energy goes to `energy`), counting
+// the illegal ones in `repeats`; gives up after `max_attempts` draws or when `interrupted`
+// (polled every 64 draws) says so.
+DrawOutcome drawLegalUniform(const SearchSpace& space, Objective& objective, int worker, Rng& rng,
+                             long max_attempts, const std::function<bool()>& interrupted,
+                             double* genes, double& energy, long& repeats);
+
+}  // namespace evograsp

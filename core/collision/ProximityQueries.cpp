@@ -9,8 +9,9 @@ namespace evograsp {
 
 double SurfaceSphereTree::distanceLowerBound(const Eigen::Isometry3d& X_OM,
                                              const MeshDistanceField& field) const {
-  // Branch and bound: a node can hold nothing closer than (its centre's bound − its radius);
-  // leaves use the exact distance of their triangles' centroids.
+  // Branch and bound on the field's O(1) bounds: a node holds nothing closer than its centre's
+  // bound minus its radius. Looser than exact leaf distances by up to a grid cell, which only
+  // costs a few exact-checked steps at the end of a motion, and far cheaper.
   double best = std::numeric_limits<double>::infinity();
   int stack[128];
   int top = 0;
@@ -20,14 +21,7 @@ double SurfaceSphereTree::distanceLowerBound(const Eigen::Isometry3d& X_OM,
     const double node_bound = field.distanceLowerBound(X_OM * node.center) - node.radius;
     if (node_bound >= best) continue;
     if (node.count > 0) {
-      for (int t = node.first; t < node.first + node.count; ++t) {
-        const Eigen::Vector3d p0 = X_OM * corners_[static_cast<std::size_t>(3 * t)];
-        const Eigen::Vector3d p1 = X_OM * corners_[static_cast<std::size_t>(3 * t + 1)];
-        const Eigen::Vector3d p2 = X_OM * corners_[static_cast<std::size_t>(3 * t + 2)];
-        const Eigen::Vector3d c = (p0 + p1 + p2) / 3.0;
-        const double reach = std::max({(p0 - c).norm(), (p1 - c).norm(), (p2 - c).norm()});
-        best = std::min(best, field.distance(c) - reach);
-      }
+      best = node_bound;
       if (best <= 0) return 0.0;
       continue;
     }

@@ -1,5 +1,7 @@
 #include "ui/PlannerSettings.h"
 
+#include "core/planners/ParameterJson.h"
+
 #include "core/Errors.h"
 
 namespace evograsp::ui {
@@ -35,22 +37,14 @@ Termination PlannerSettings::termination() const {
 
 nlohmann::json parametersJson(const PlannerSettings& s) {
   const GeneticParameters& p = s.genetic;
-  return {{"population", p.population},
-          {"pc", p.crossover_probability},
-          {"pm", p.mutation_probability},
-          {"alpha", p.alpha},
-          {"sampling", static_cast<int>(p.sampling)},
-          {"mutation", toString(p.mutation)},
-          {"k_sigma", p.k_sigma},
-          {"tournament_size", p.tournament_size},
-          {"elitists", GeneticParameters::kElitists},
-          {"generations", s.generations},
-          {"steps", s.sa_steps},
-          {"energy", s.energy},
-          {"random", p.random == RandomKind::LEcuyer ? "lecuyer" : "xoshiro"},
-          {"threads", s.threads},
-          {"time_limit", s.time_limit_s},
-          {"max_evaluations", s.max_evaluations}};
+  nlohmann::json j = geneticParametersJson(p, s.generations);
+  j["steps"] = s.sa_steps;
+  j["energy"] = s.energy;
+  j["random"] = p.random == RandomKind::LEcuyer ? "lecuyer" : "xoshiro";
+  j["threads"] = s.threads;
+  j["time_limit"] = s.time_limit_s;
+  j["max_evaluations"] = s.max_evaluations;
+  return j;
 }
 
 PlannerSettings settingsFromJson(const std::string& planner, const nlohmann::json& j,

@@ -9,6 +9,7 @@
 #include "core/grasp/FinalGrasp.h"
 #include "core/planners/AnnealingPlanner.h"
 #include "core/planners/GeneticPlanner.h"
+#include "core/planners/ParameterJson.h"
 #include "core/planners/RandomPlanner.h"
 
 namespace evograsp::cli {
@@ -137,16 +138,7 @@ nlohmann::json runPlan(const CommandLine& args) {
     p.random = random;
     p.best_list_size = best_size;
     if (!limited) termination.max_generations = 5000;
-    parameters = {{"population", p.population},
-                  {"pc", p.crossover_probability},
-                  {"pm", p.mutation_probability},
-                  {"alpha", p.alpha},
-                  {"sampling", static_cast<int>(p.sampling)},
-                  {"mutation", toString(p.mutation)},
-                  {"k_sigma", p.k_sigma},
-                  {"tournament_size", p.tournament_size},
-                  {"elitists", GeneticParameters::kElitists},
-                  {"generations", termination.max_generations}};
+    parameters = geneticParametersJson(p, termination.max_generations);
     GeneticPlanner ga(space, objective, p, termination, radius);
     result = ga.run(static_cast<std::uint64_t>(seed), &progress);
   } else if (planner == "sa") {

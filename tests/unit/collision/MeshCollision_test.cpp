@@ -8,27 +8,14 @@
 #include <vector>
 
 #include "core/Errors.h"
+#include "support/TestMeshes.h"
 
 namespace evograsp {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// Axis-aligned box centred at the origin, 12 outward-facing triangles.
-TriangleMesh box(const Eigen::Vector3d& size) {
-  TriangleMesh m;
-  const Eigen::Vector3d h = 0.5 * size;
-  for (int i = 0; i < 8; ++i)
-    m.vertices.emplace_back((i & 1) ? h.x() : -h.x(), (i & 2) ? h.y() : -h.y(),
-                            (i & 4) ? h.z() : -h.z());
-  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
-                           {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-  for (const auto& q : quads) {
-    m.triangles.emplace_back(q[0], q[1], q[2]);
-    m.triangles.emplace_back(q[0], q[2], q[3]);
-  }
-  return m;
-}
+TriangleMesh box(const Eigen::Vector3d& size) { return test::boxMesh(size); }
 
 TriangleMesh unitCube() {
   return box(Eigen::Vector3d::Ones());

@@ -9,13 +9,12 @@
 
 namespace evograsp::ui {
 
-// THE SEAM TO core/grasp (final-grasp execution), which is not built yet.
+// The seam between the UI and core/grasp (final-grasp execution).
 //
-// "Auto grasp", "Execute grasp", the ε/ν readout and the "final-grasp Q_final" energy are in the
-// UI but disabled, with the tooltip kNeedsFinalGrasp, as long as MainWindow is given no
-// GraspActions (the default). When core/grasp lands, implement this interface on top of it (in
-// ui/, a thin adapter), pass an instance to MainWindow, and the widgets enable themselves. No
-// part of the UI computes or shows a final-grasp number by any other path.
+// "Auto grasp", "Execute grasp", the ε/ν readout and the "final-grasp Q_final" energy are
+// disabled, with the tooltip kNeedsFinalGrasp, when MainWindow is given no GraspActions: a
+// viewer-only build, or tests of the UI alone. The application passes CoreGraspActions. No part
+// of the UI computes or shows a final-grasp number by any other path.
 inline constexpr const char* kNeedsFinalGrasp = "needs the final-grasp module";
 
 // What a final grasp produced: the hand where it stopped, its contacts on the object and the

@@ -429,9 +429,12 @@ void MainWindow::updateLabel(const QString& extra) {
 void MainWindow::showFinalGrasp(const FinalGrasp& g) {
   setHandPose(g.X_OH, g.dofs);
   scene_->setContacts(g.contacts);
-  quality_->setText(g.force_closure
-                        ? tr("ε = %1   ν = %2").arg(g.epsilon, 0, 'g', 4).arg(g.volume, 0, 'g', 4)
-                        : tr("no force closure"));
+  const QString quality =
+      g.force_closure ? tr("ε = %1   ν = %2").arg(g.epsilon, 0, 'g', 4).arg(g.volume, 0, 'g', 4)
+                      : tr("no force closure");
+  quality_->setText(quality);
+  // In the view as well, as thesis Fig. 4.15 labels its final grasps.
+  updateLabel(tr("%1 contacts, %2").arg(g.contacts.size()).arg(quality));
 }
 
 void MainWindow::resetCamera() {

@@ -43,7 +43,7 @@ class MainWindow final : public QMainWindow {
   // How errors reach the user; the default shows a QMessageBox named "errorBox".
   using ErrorReporter = std::function<void(const QString& title, const QString& message)>;
 
-  // `grasp_actions` null (until core/grasp lands) leaves the final-grasp actions disabled.
+  // `grasp_actions` null leaves the final-grasp actions disabled (see GraspActions.h).
   explicit MainWindow(std::unique_ptr<GraspActions> grasp_actions = nullptr,
                       QWidget* parent = nullptr);
   ~MainWindow() override;

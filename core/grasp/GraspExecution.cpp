@@ -225,7 +225,12 @@ class Closer {
       q[j] = q0[j] + joint_rate_[static_cast<std::size_t>(j)] * t;
     for (int d = 0; d < hand_.dofCount(); ++d) {
       const double v = velocity_[static_cast<std::size_t>(d)];
-      x[d] = x0[d] + (v != 0.0 && dofMoving(d) ? v * t : 0.0);
+      // A DOF autoGrasp never drives (v = 0, the Barrett spread) keeps its value.
+      if (v == 0.0 || !dofMoving(d)) {
+        x[d] = x0[d];
+        continue;
+      }
+      x[d] = x0[d] + v * t;
       x[d] = v > 0 ? std::min(x[d], target_[static_cast<std::size_t>(d)])
                    : std::max(x[d], target_[static_cast<std::size_t>(d)]);
     }

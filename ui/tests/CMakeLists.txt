@@ -15,3 +15,4 @@ endfunction()
 
 evograsp_gui_test(MainWindow_test)
 evograsp_gui_test(Launch_test)
+evograsp_gui_test(FinalGraspGui_test)

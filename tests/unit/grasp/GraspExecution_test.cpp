@@ -86,6 +86,8 @@ TEST(GraspExecution, BarrettClosingOnACylinderTouchesWithAllThreeFingers) {
     EXPECT_NEAR(radial.norm(), 30.0, 0.5);  // on the surface
   }
   EXPECT_EQ(chains.size(), 3u) << contacts.size() << " contacts";
+  // The spread has no closing velocity: it neither moves nor is reported as moved.
+  EXPECT_EQ(g.dofs[0], open[0]);
   // The final posture is legal: the hand touches, it does not interpenetrate.
   EXPECT_TRUE(p.collision().legal(g.X_OH, g.X_HL, p.distanceField(), s.collision));
 }

@@ -41,8 +41,8 @@ TEST(GraspItAutoGrasp, ForceClosureAndEpsilonAgree) {
       const auto pre = g["pre_dof_rad"].get<std::vector<double>>();
       const Eigen::Map<const Eigen::VectorXd> dofs(pre.data(),
                                                    static_cast<Eigen::Index>(pre.size()));
-      const FinalGrasp f = evaluateFinalGrasp(problem, test::poseFromJson(g["pre_palm_pose_in_object"]), dofs,
-                                              options, scratch, gws);
+      const FinalGrasp f = evaluateFinalGrasp(
+          problem, test::poseFromJson(g["pre_palm_pose_in_object"]), dofs, options, scratch, gws);
       const bool theirs = g["force_closure"].get<bool>();
       ++compared;
       ++local;
@@ -58,8 +58,12 @@ TEST(GraspItAutoGrasp, ForceClosureAndEpsilonAgree) {
         eps_error.push_back(std::abs(f.quality.epsilon - e) / e);
       }
       const auto final_dofs = g["final_dof_rad"].get<std::vector<double>>();
-      for (std::size_t d = 0; d < final_dofs.size(); ++d)
+      for (std::size_t d = 0; d < final_dofs.size(); ++d) {
+        // DOFs autoGrasp never drives (the spread, abductions) end where they started.
+        if (problem.hand().dofs[d].default_velocity == 0.0)
+          EXPECT_EQ(f.grasp.dofs[static_cast<Eigen::Index>(d)], pre[d]) << "DOF " << d;
         dof_error.push_back(std::abs(f.grasp.dofs[static_cast<Eigen::Index>(d)] - final_dofs[d]));
+      }
     }
     std::cout << combination["hand"].get<std::string>() << " / "
               << combination["object"].get<std::string>() << ": force closure agrees on "

@@ -1,0 +1,157 @@
+// The final-grasp side of the main window, with the real core/grasp behind it: Auto grasp from a
+// placement, Execute grasp from a planned pre-grasp, and the ε/ν they show. Every number the UI
+// shows is checked against core's evaluateFinalGrasp run here on the same input.
+#include <QAction>
+#include <QApplication>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QTableWidget>
+#include <QtTest>
+#include <cmath>
+#include <memory>
+
+#include "TestSupport.h"
+#include "core/grasp/FinalGrasp.h"
+#include "render/GraspScene.h"
+#include "ui/CoreGraspActions.h"
+#include "ui/MainWindow.h"
+#include "ui/PlannerDialog.h"
+
+using namespace evograsp;
+using namespace evograsp::ui;
+
+namespace {
+
+// What the window must say for a final grasp that core computed independently.
+QString expectedQuality(const evograsp::FinalGrasp& f) {
+  if (!f.quality.force_closure) return "no force closure";
+  return QString("ε = %1   ν = %2")
+      .arg(f.quality.epsilon, 0, 'g', 4)
+      .arg(f.quality.volume, 0, 'g', 4);
+}
+
+evograsp::FinalGrasp coreFinalGrasp(const GraspProblem& problem, const Eigen::Isometry3d& X_OH,
+                                    const Eigen::VectorXd& dofs, bool approach) {
+  FinalGraspOptions options;
+  options.execution.approach = approach;
+  EvaluationScratch scratch(problem);
+  GraspWrenchSpace wrench_space;
+  return evaluateFinalGrasp(problem, X_OH, dofs, options, scratch, wrench_space);
+}
+
+}  // namespace
+
+class FinalGraspGuiTest : public QObject {
+  Q_OBJECT
+
+ private:
+  std::unique_ptr<MainWindow> window_;
+
+  PlannerDialog& dialog() { return *window_->plannerDialog(); }
+  template <typename T>
+  T* child(const char* name) {
+    T* w = dialog().findChild<T*>(name);
+    if (!w) qFatal("no widget '%s' in the planner dialog", name);
+    return w;
+  }
+  void type(const char* field, const QString& text) {
+    auto* edit = child<QLineEdit>(field);
+    edit->selectAll();
+    QTest::keyClick(edit, Qt::Key_Backspace);
+    QTest::keyClicks(edit, text);
+  }
+
+ private slots:
+  void initTestCase() {
+    window_ = std::make_unique<MainWindow>(std::make_unique<CoreGraspActions>());
+    window_->show();
+    QTRY_VERIFY_WITH_TIMEOUT(window_->viewReady(), 10000);
+    QVERIFY(window_->openProblem("barrett", "glass"));
+    dialog().show();
+  }
+
+  void finalGraspActionsAreEnabled() {
+    QVERIFY(window_->autoGraspAction()->isEnabled());
+    QVERIFY(window_->qualityLabel()->isEnabled());
+    QVERIFY(window_->qualityLabel()->isVisible());
+    // Enabled once a best-list row is selected; nothing is planned yet.
+    QVERIFY(!child<QPushButton>("executeGraspButton")->isEnabled());
+  }
+
+  void autoGraspAroundTheGlassShowsItsQuality() {
+    // Palm facing the glass from +x, its approach axis (+z of the hand) pointing at the axis of
+    // the glass, 52.5 mm from its wall: the fingers wrap it, a force-closure grasp.
+    Eigen::Isometry3d X_OH = Eigen::Isometry3d::Identity();
+    X_OH.linear() = Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+    X_OH.translation() = Eigen::Vector3d(90, 0, 0);
+    const Eigen::VectorXd open = Eigen::VectorXd::Zero(window_->problem()->hand().dofCount());
+    window_->setHandPose(X_OH, open);
+    QVERIFY(!window_->handColliding());
+
+    window_->autoGraspAction()->trigger();
+    // Auto grasp closes in place, as GraspIt!'s does.
+    const evograsp::FinalGrasp f = coreFinalGrasp(*window_->problem(), X_OH, open, false);
+    QCOMPARE(window_->qualityLabel()->text(), expectedQuality(f));
+    QCOMPARE(window_->scene()->contactMarkerCount(), static_cast<int>(f.contacts.size()));
+    QVERIFY(window_->handPose().isApprox(f.grasp.X_OH, 1e-9));
+    QVERIFY(window_->handDofs().isApprox(f.grasp.dofs, 1e-12));
+    // The fingers moved and the label in the view carries the same numbers.
+    QVERIFY((window_->handDofs() - open).norm() > 0.1);
+    const QString scene_label = QString::fromStdString(window_->scene()->label());
+    QVERIFY2(scene_label.contains(expectedQuality(f)), qPrintable(scene_label));
+
+    // With the approach the palm first moves ≤ 50 mm towards the glass: a firmer grasp, and
+    // force closure with positive ε and ν (what the label must then read).
+    const evograsp::FinalGrasp g = coreFinalGrasp(*window_->problem(), X_OH, open, true);
+    QVERIFY(g.quality.force_closure);
+    QVERIFY(g.quality.epsilon > 0 && g.quality.volume > 0);
+    QVERIFY(g.contacts.size() >= 3);
+  }
+
+  void executeGraspOfAPlannedPreGraspShowsItsQuality() {
+    type("population", "20");
+    type("generations", "10");
+    type("seed", "3");
+    QVERIFY(dialog().fieldsValid());
+    QSignalSpy finished(&dialog(), &PlannerDialog::planFinished);
+    QTest::mouseClick(child<QPushButton>("startButton"), Qt::LeftButton);
+    QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 120000);
+    const PlanResult& r = *dialog().result();
+    QVERIFY(!r.best.empty());
+
+    auto* execute = child<QPushButton>("executeGraspButton");
+    const int rows = std::min<int>(3, dialog().bestTable()->rowCount());
+    for (int row = 0; row < rows; ++row) {
+      dialog().bestTable()->selectRow(row);
+      QVERIFY(execute->isEnabled());
+      QTest::mouseClick(execute, Qt::LeftButton);
+
+      const std::vector<double>& state = r.best[static_cast<std::size_t>(row)].state;
+      const SearchSpace& space = window_->problem()->space();
+      Eigen::VectorXd dofs(window_->problem()->hand().dofCount());
+      space.dofValues(state.data(), dofs);
+      const evograsp::FinalGrasp f =
+          coreFinalGrasp(*window_->problem(), space.handPose(state.data()), dofs, true);
+      QCOMPARE(window_->qualityLabel()->text(), expectedQuality(f));
+      QCOMPARE(window_->scene()->contactMarkerCount(), static_cast<int>(f.contacts.size()));
+      QVERIFY(window_->handPose().isApprox(f.grasp.X_OH, 1e-9));
+      // The approach never exceeds 50 mm.
+      QVERIFY(
+          (window_->handPose().translation() - space.handPose(state.data()).translation()).norm() <=
+          50.0 + 1e-6);
+    }
+  }
+
+  void cleanupTestCase() { window_.reset(); }
+};
+
+int main(int argc, char** argv) {
+  test::isolateSettings();
+  QApplication app(argc, argv);
+  FinalGraspGuiTest t;
+  return QTest::qExec(&t, argc, argv);
+}
+
+#include "FinalGraspGui_test.moc"

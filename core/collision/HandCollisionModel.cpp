@@ -123,15 +123,18 @@ bool HandCollisionModel::selfPairTouches(std::size_t pair,
                                          const std::vector<Eigen::Isometry3d>& X_HL,
                                          HandCollisionScratch& scratch) const {
   const PairPlan& plan = pair_plans_[pair];
-  if (plan.target < 0)
-    return linksCollide(self_pairs_[pair].first, self_pairs_[pair].second, X_HL, scratch);
-  const LinkData& target = links_[static_cast<std::size_t>(plan.target)];
+  const auto [a, b] = self_pairs_[pair];
+  const LinkData& da = links_[static_cast<std::size_t>(a)];
+  const LinkData& db = links_[static_cast<std::size_t>(b)];
+  const Eigen::Isometry3d& Xa = X_HL[static_cast<std::size_t>(a)];
+  const Eigen::Isometry3d& Xb = X_HL[static_cast<std::size_t>(b)];
+  const double reach = da.bound.radius + db.bound.radius + kCullSlackMm;
+  if ((Xa * da.bound.center - Xb * db.bound.center).squaredNorm() > reach * reach) return false;
+  if (plan.target < 0) return meshesCollide(da.mesh, Xa, db.mesh, Xb, scratch.tree_walk);
   const LinkData& probe = links_[static_cast<std::size_t>(plan.probe)];
+  const LinkData& target = links_[static_cast<std::size_t>(plan.target)];
   const Eigen::Isometry3d& Xt = X_HL[static_cast<std::size_t>(plan.target)];
   const Eigen::Isometry3d& Xp = X_HL[static_cast<std::size_t>(plan.probe)];
-  const Eigen::Vector3d ct = Xt * target.bound.center, cp = Xp * probe.bound.center;
-  const double reach = target.bound.radius + probe.bound.radius + kCullSlackMm;
-  if ((ct - cp).squaredNorm() > reach * reach) return false;
   return probe.tree.touches(Xt.inverse(Eigen::Isometry) * Xp, *target.field, *target.bins,
                             scratch.sphere_tree);
 }
@@ -141,10 +144,29 @@ bool HandCollisionModel::legal(const Eigen::Isometry3d& X_OH,
                                const MeshDistanceField& field,
                                HandCollisionScratch& scratch) const {
   // Object first: in a converged population most illegal states touch the object.
-  for (std::size_t l = 0; l < links_.size(); ++l)
-    if (linkHitsObject(static_cast<int>(l), X_OH * X_HL[l], &field, scratch)) return false;
-  for (std::size_t pair = 0; pair < pair_plans_.size(); ++pair)
-    if (selfPairTouches(pair, X_HL, scratch)) return false;
+  // A scratch may have served another hand: its hints are used only when they fit this one.
+  const int last_link = scratch.last_object_link;
+  if (last_link >= 0 && static_cast<std::size_t>(last_link) < links_.size() &&
+      linkHitsObject(last_link, X_OH * X_HL[static_cast<std::size_t>(last_link)], &field, scratch))
+    return false;
+  for (std::size_t l = 0; l < links_.size(); ++l) {
+    if (static_cast<int>(l) == last_link) continue;
+    if (linkHitsObject(static_cast<int>(l), X_OH * X_HL[l], &field, scratch)) {
+      scratch.last_object_link = static_cast<int>(l);
+      return false;
+    }
+  }
+  const int last_pair = scratch.last_self_pair;
+  if (last_pair >= 0 && static_cast<std::size_t>(last_pair) < pair_plans_.size() &&
+      selfPairTouches(static_cast<std::size_t>(last_pair), X_HL, scratch))
+    return false;
+  for (std::size_t pair = 0; pair < pair_plans_.size(); ++pair) {
+    if (static_cast<int>(pair) == last_pair) continue;
+    if (selfPairTouches(pair, X_HL, scratch)) {
+      scratch.last_self_pair = static_cast<int>(pair);
+      return false;
+    }
+  }
   return true;
 }
 

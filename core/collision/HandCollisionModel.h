@@ -28,6 +28,11 @@ struct HandCollisionOptions {
 struct HandCollisionScratch {
   CollisionScratch tree_walk;
   SphereTreeScratch sphere_tree;
+  // The link and self pair that last made legal() fail, tried first next time: successive
+  // states of one thread (a population, a neighbourhood) tend to collide in the same place.
+  // Only the order of the checks depends on them, never the answer.
+  int last_object_link = -1;
+  int last_self_pair = -1;
 };
 
 // Which links interpenetrate something, for reports. Bit l of each mask is link l.

@@ -19,6 +19,8 @@ constexpr int kStackSize = 128;
 constexpr double kSlackMm = 1e-7;
 // A box spanning more cells than this is cheaper to split than to check against every slab.
 constexpr int kMaxBoxCells = 27;
+// Only nodes of at most this many bin cells in radius try the slab test.
+constexpr double kMaxBoxRadiusCells = 1.5;
 }  // namespace
 
 namespace {
@@ -91,9 +93,9 @@ int SurfaceSphereTree::build(int begin, int end, std::vector<Eigen::Vector3d>& c
       lo = lo.cwiseMin(s);
       hi = hi.cwiseMax(s);
     }
-    obb.axes = axes;
     obb.center = axes * (0.5 * (lo + hi));
-    obb.half = (0.5 * (hi - lo)).array() * (1.0 + 1e-12) + kSlackMm;
+    const Eigen::Vector3d half = (0.5 * (hi - lo)).array() * (1.0 + 1e-12) + kSlackMm;
+    obb.edges = axes * half.asDiagonal();
   }
   const int index = static_cast<int>(nodes_.size());
   nodes_.push_back(node);
@@ -148,9 +150,13 @@ bool SurfaceSphereTree::touches(const Eigen::Isometry3d& X_OM, const MeshDistanc
     const auto index = static_cast<std::size_t>(stack[--top]);
     const Node& node = nodes_[index];
     if (field.distanceLowerBound(X_OM * node.center) > node.radius) continue;
-    const Box& box = boxes_[index];
-    if (bins.boxClear(X_OM * box.center, X_OM.linear() * box.axes, box.half, kMaxBoxCells))
-      continue;
+    // Boxes much larger than a bin cell span too many cells, or meet a curved part of the
+    // surface, to pass the slab test (near contact under 15 % do, for some 300 instructions
+    // each): their children are tested instead.
+    if (node.radius <= kMaxBoxRadiusCells * bins.cellMm()) {
+      const Box& box = boxes_[index];
+      if (bins.boxClear(X_OM * box.center, X_OM.linear() * box.edges, kMaxBoxCells)) continue;
+    }
     if (node.count > 0) {
       for (int t = node.first; t < node.first + node.count; ++t) {
         const Eigen::Vector3d p0 = X_OM * corners_[static_cast<std::size_t>(3 * t)];

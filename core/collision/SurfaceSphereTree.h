@@ -80,9 +80,8 @@ class SurfaceSphereTree {
   // which clear a nearly flush object surface where the sphere cannot. Kept apart from the
   // nodes, as only nodes that the sphere test fails to cull read it.
   struct Box {
-    Eigen::Matrix3d axes;
+    Eigen::Matrix3d edges;  // the principal axes scaled by the half extents
     Eigen::Vector3d center;
-    Eigen::Vector3d half;
   };
   int build(int begin, int end, std::vector<Eigen::Vector3d>& centroids);
 

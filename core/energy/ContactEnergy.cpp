@@ -28,11 +28,17 @@ double contactEnergy(const std::vector<VirtualContact>& contacts, const Eigen::I
   constexpr std::size_t kBatch = 32;
   Eigen::Vector3d points[kBatch], normals[kBatch];
   double sum = 0.0;
+  // Hand files list a link's contacts together: its pose is composed once per run of them.
+  int posed_link = -1;
+  Eigen::Isometry3d X_OL = Eigen::Isometry3d::Identity();
   for (std::size_t begin = 0; begin < contacts.size(); begin += kBatch) {
     const std::size_t count = std::min(kBatch, contacts.size() - begin);
     for (std::size_t i = 0; i < count; ++i) {
       const VirtualContact& c = contacts[begin + i];
-      const Eigen::Isometry3d X_OL = X_OH * X_HL[static_cast<std::size_t>(c.link)];
+      if (c.link != posed_link) {
+        X_OL = X_OH * X_HL[static_cast<std::size_t>(c.link)];
+        posed_link = c.link;
+      }
       points[i] = X_OL * c.p_L;
       normals[i] = X_OL.linear() * c.n_L;
       field.prefetch(points[i], 0);

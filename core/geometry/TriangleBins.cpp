@@ -59,6 +59,7 @@ TriangleBins::TriangleBins(const TriangleMesh& mesh, double cell_mm) {
   const Eigen::Vector3d size = box.size();
   // Keep the grid within a few million cells whatever the object's size.
   cell_ = std::max(cell_mm, std::cbrt(size.prod() / 4e6));
+  inv_cell_ = 1.0 / cell_;
   origin_ = box.min - Eigen::Vector3d::Constant(0.5 * cell_);
   dims_ = ((size.array() + cell_) / cell_).ceil().cast<int>().max(1);
   const std::size_t cells = static_cast<std::size_t>(dims_.x()) * dims_.y() * dims_.z();
@@ -213,20 +214,6 @@ void TriangleBins::buildSlabs() {
   triangles_.swap(kept);
   triangles_.shrink_to_fit();
   groups_.shrink_to_fit();
-}
-
-bool TriangleBins::cellRange(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
-                             Eigen::Vector3i& a, Eigen::Vector3i& b) const {
-  const Eigen::Vector3d fa = (lo - origin_) / cell_;
-  const Eigen::Vector3d fb = (hi - origin_) / cell_;
-  for (int k = 0; k < 3; ++k) {
-    // A box touching a cell face counts for both cells: touching must not be missed.
-    if (!(fb[k] >= 0.0) || !(fa[k] <= dims_[k])) return false;
-    a[k] = std::max(0, static_cast<int>(std::floor(fa[k])) - (fa[k] == std::floor(fa[k]) ? 1 : 0));
-    b[k] = std::min(dims_[k] - 1, static_cast<int>(std::floor(fb[k])));
-    a[k] = std::min(a[k], dims_[k] - 1);
-  }
-  return true;
 }
 
 bool TriangleBins::emptyAround(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) const {

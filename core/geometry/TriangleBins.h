@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -71,7 +72,12 @@ class TriangleBins {
   // never would.
   bool boxClear(const Eigen::Vector3d& c, const Eigen::Matrix3d& axes, const Eigen::Vector3d& half,
                 int max_cells) const {
-    const Eigen::Vector3d reach = axes.cwiseAbs() * half;
+    return boxClear(c, Eigen::Matrix3d(axes * half.asDiagonal()), max_cells);
+  }
+  // The same box given by its half-edge vectors, the columns of `edges` (axes_i * half_i):
+  // callers that pose many boxes keep them in this form, which saves a product per query.
+  bool boxClear(const Eigen::Vector3d& c, const Eigen::Matrix3d& edges, int max_cells) const {
+    const Eigen::Vector3d reach = edges.cwiseAbs().rowwise().sum();
     Eigen::Vector3i a, b;
     if (!cellRange(c - reach, c + reach, a, b)) return true;
     if ((b - a + Eigen::Vector3i::Ones()).prod() > max_cells) return false;
@@ -81,7 +87,7 @@ class TriangleBins {
           const Cell& cell = cells_[index(x, y, z)];
           if (cell.count == 0) continue;
           if (cell.slab.h < 0) return false;
-          const double r = (axes.transpose() * cell.slab.n).cwiseAbs().dot(half);
+          const double r = (edges.transpose() * cell.slab.n).cwiseAbs().sum();
           if (!(std::abs(cell.slab.side(c)) > cell.slab.h + r)) return false;
         }
     return true;
@@ -121,8 +127,27 @@ class TriangleBins {
     std::uint32_t first_group = 0, groups = 0;  // into groups_
   };
 
+  // Inline and division-free: the collision test asks for a range at every tree node it visits.
+  // The mapping x -> (x - origin) * inv_cell is monotonic, so a triangle box and a query box
+  // that overlap still share a cell; the slabs' clip margin dwarfs its rounding.
   bool cellRange(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, Eigen::Vector3i& a,
-                 Eigen::Vector3i& b) const;
+                 Eigen::Vector3i& b) const {
+    for (int k = 0; k < 3; ++k) {
+      const double fa = (lo[k] - origin_[k]) * inv_cell_;
+      const double fb = (hi[k] - origin_[k]) * inv_cell_;
+      // NaN fails both comparisons; afterwards fa <= dims and fb >= 0, so the casts are in range.
+      if (!(fb >= 0.0) || !(fa <= dims_[k])) return false;
+      // A box touching a cell face counts for both cells: touching must not be missed.
+      int ia = 0;
+      if (fa > 0.0) {
+        ia = static_cast<int>(fa);
+        if (static_cast<double>(ia) == fa) --ia;
+      }
+      a[k] = std::min(ia, dims_[k] - 1);
+      b[k] = fb >= dims_[k] - 1 ? dims_[k] - 1 : static_cast<int>(fb);
+    }
+    return true;
+  }
   std::size_t index(int x, int y, int z) const {
     return static_cast<std::size_t>(x) +
            static_cast<std::size_t>(dims_.x()) *
@@ -133,6 +158,7 @@ class TriangleBins {
 
   Eigen::Vector3d origin_;
   double cell_;
+  double inv_cell_;
   Eigen::Vector3i dims_;
   std::vector<Cell> cells_;
   std::vector<Group> groups_;

@@ -50,6 +50,69 @@ void run(benchmark::State& bench, const fs::path& hand, const fs::path& object) 
   bench.counters["force_closure_fraction"] = i ? static_cast<double>(fc) / static_cast<double>(i) : 0;
 }
 
+// The phases alone, on the same pre-grasps: where the time of a complete evaluation goes.
+void executePhase(benchmark::State& bench, const fs::path& hand, const fs::path& object) {
+  Workload& w = workload(hand, object);
+  const GraspProblem& p = *w.problem;
+  EvaluationScratch scratch(p);
+  const auto n = static_cast<std::size_t>(p.space().size());
+  const std::size_t count = w.near.size() / n;
+  Eigen::VectorXd dofs(p.hand().dofCount());
+  std::size_t i = 0;
+  for (auto _ : bench) {
+    const double* state = w.near.data() + (i++ % count) * n;
+    p.space().dofValues(state, dofs);
+    benchmark::DoNotOptimize(
+        executeGrasp(p, p.space().handPose(state), dofs, GraspExecutionOptions{}, scratch));
+  }
+  bench.SetItemsProcessed(static_cast<int64_t>(i));
+}
+
+void contactAndHullPhases(benchmark::State& bench, const fs::path& hand, const fs::path& object,
+                          bool hull) {
+  Workload& w = workload(hand, object);
+  const GraspProblem& p = *w.problem;
+  EvaluationScratch scratch(p);
+  const auto n = static_cast<std::size_t>(p.space().size());
+  const std::size_t count = w.near.size() / n;
+  Eigen::VectorXd dofs(p.hand().dofCount());
+  std::vector<ExecutedGrasp> grasps;
+  std::vector<std::vector<GraspContact>> contacts;
+  for (std::size_t k = 0; k < count; ++k) {
+    const double* state = w.near.data() + k * n;
+    p.space().dofValues(state, dofs);
+    grasps.push_back(
+        executeGrasp(p, p.space().handPose(state), dofs, GraspExecutionOptions{}, scratch));
+    contacts.push_back(findContacts(p, grasps.back().X_OH, grasps.back().X_HL, {}));
+  }
+  GraspWrenchSpace gws;
+  const FinalGraspOptions planner = FinalGraspObjective::plannerOptions();
+  std::size_t i = 0;
+  double contact_sum = 0, facet_sum = 0, hull_count = 0, fc_count = 0;
+  for (auto _ : bench) {
+    const std::size_t k = i++ % count;
+    contact_sum += static_cast<double>(contacts[k].size());
+    if (hull) {
+      const GraspQuality q =
+          gws.evaluate(contacts[k], p.object().cog, p.object().max_radius, planner.volume);
+      facet_sum += q.facet_count;
+      hull_count += q.facet_count > 0;
+      fc_count += q.force_closure;
+      benchmark::DoNotOptimize(q);
+    } else {
+      benchmark::DoNotOptimize(findContacts(p, grasps[k].X_OH, grasps[k].X_HL, {}));
+    }
+  }
+  bench.SetItemsProcessed(static_cast<int64_t>(i));
+  const double runs = std::max<double>(1, static_cast<double>(i));
+  bench.counters["contacts"] = contact_sum / runs;
+  if (hull) {
+    bench.counters["hull_fraction"] = hull_count / runs;
+    bench.counters["fc_fraction"] = fc_count / runs;
+    bench.counters["facets_per_hull"] = facet_sum / std::max(1.0, hull_count);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -75,6 +138,23 @@ int main(int argc, char** argv) {
                                  [hand = hand, object = object](benchmark::State& s) { run(s, hand, object); })
         ->UseRealTime()
         ->MinTime(2.0);
+  for (const auto& [name, hand, object] : cases) {
+    benchmark::RegisterBenchmark(("Phase/execute/" + name).c_str(),
+                                 [hand = hand, object = object](benchmark::State& s) {
+                                   executePhase(s, hand, object);
+                                 })
+        ->MinTime(1.0);
+    benchmark::RegisterBenchmark(("Phase/contacts/" + name).c_str(),
+                                 [hand = hand, object = object](benchmark::State& s) {
+                                   contactAndHullPhases(s, hand, object, false);
+                                 })
+        ->MinTime(1.0);
+    benchmark::RegisterBenchmark(("Phase/wrench_space/" + name).c_str(),
+                                 [hand = hand, object = object](benchmark::State& s) {
+                                   contactAndHullPhases(s, hand, object, true);
+                                 })
+        ->MinTime(1.0);
+  }
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

@@ -3,7 +3,10 @@
 #include <memory>
 #include <optional>
 
+#include <vector>
+
 #include "core/collision/HandCollisionModel.h"
+#include "core/collision/LinkGapBound.h"
 #include "core/geometry/MeshDistanceField.h"
 #include "core/model/HandModel.h"
 #include "core/model/ObjectModel.h"
@@ -29,6 +32,11 @@ class GraspProblem {
   const SearchSpace& space() const { return space_; }
   const MeshDistanceField& distanceField() const { return *field_; }
   const HandCollisionModel& collision() const { return *collision_; }
+  // Per link: gap bounds from exact field distances, for motions (approach, closing) that step
+  // by how far a link is from the object.
+  const LinkGapBound& linkGapBound(int link) const {
+    return gap_bounds_[static_cast<std::size_t>(link)];
+  }
 
  private:
   HandModel hand_;
@@ -36,6 +44,7 @@ class GraspProblem {
   SearchSpace space_;
   std::unique_ptr<const MeshDistanceField> field_;
   std::unique_ptr<const HandCollisionModel> collision_;
+  std::vector<LinkGapBound> gap_bounds_;
 };
 
 }  // namespace evograsp

@@ -60,8 +60,9 @@ TEST(GraspItAutoGrasp, ForceClosureAndEpsilonAgree) {
       const auto final_dofs = g["final_dof_rad"].get<std::vector<double>>();
       for (std::size_t d = 0; d < final_dofs.size(); ++d) {
         // DOFs autoGrasp never drives (the spread, abductions) end where they started.
-        if (problem.hand().dofs[d].default_velocity == 0.0)
+        if (problem.hand().dofs[d].default_velocity == 0.0) {
           EXPECT_EQ(f.grasp.dofs[static_cast<Eigen::Index>(d)], pre[d]) << "DOF " << d;
+        }
         dof_error.push_back(std::abs(f.grasp.dofs[static_cast<Eigen::Index>(d)] - final_dofs[d]));
       }
     }

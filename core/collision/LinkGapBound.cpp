@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/geometry/TriangleSplit.h"
+
 namespace evograsp {
 
 namespace {
@@ -11,37 +13,13 @@ constexpr int kLeafTriangles = 2;
 // Rounding in the pose product must not let a sphere claim a gap that is not there.
 constexpr double kSlackMm = 1e-7;
 
-// Splits at the midpoint of the longest edge until every edge is short enough.
-void split(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
-           double max_edge2, int depth, std::vector<Eigen::Vector3d>& out) {
-  const double ab = (b - a).squaredNorm(), bc = (c - b).squaredNorm(), ca = (a - c).squaredNorm();
-  const double longest = std::max({ab, bc, ca});
-  if (longest <= max_edge2 || depth >= 16) {
-    out.insert(out.end(), {a, b, c});
-    return;
-  }
-  if (longest == ab) {
-    const Eigen::Vector3d m = 0.5 * (a + b);
-    split(a, m, c, max_edge2, depth + 1, out);
-    split(m, b, c, max_edge2, depth + 1, out);
-  } else if (longest == bc) {
-    const Eigen::Vector3d m = 0.5 * (b + c);
-    split(a, b, m, max_edge2, depth + 1, out);
-    split(a, m, c, max_edge2, depth + 1, out);
-  } else {
-    const Eigen::Vector3d m = 0.5 * (c + a);
-    split(a, b, m, max_edge2, depth + 1, out);
-    split(m, b, c, max_edge2, depth + 1, out);
-  }
-}
-
 }  // namespace
 
 LinkGapBound::LinkGapBound(const TriangleMesh& mesh, double max_edge_mm) {
   std::vector<Eigen::Vector3d> corners;
   for (std::size_t t = 0; t < mesh.triangleCount(); ++t)
-    split(mesh.corner(t, 0), mesh.corner(t, 1), mesh.corner(t, 2), max_edge_mm * max_edge_mm, 0,
-          corners);
+    appendSplitTriangle(mesh.corner(t, 0), mesh.corner(t, 1), mesh.corner(t, 2), max_edge_mm,
+                        corners, 16);
   const int triangles = static_cast<int>(corners.size() / 3);
   if (triangles == 0) return;
   nodes_.reserve(static_cast<std::size_t>(2 * triangles));

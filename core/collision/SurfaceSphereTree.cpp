@@ -9,6 +9,7 @@
 
 #include "core/collision/MeshCollision.h"
 #include "core/collision/SphereCover.h"
+#include "core/geometry/TriangleSplit.h"
 
 namespace evograsp {
 
@@ -23,37 +24,11 @@ constexpr int kMaxBoxCells = 27;
 constexpr double kMaxBoxRadiusCells = 1.5;
 }  // namespace
 
-namespace {
-// Splits at the midpoint of the longest edge until every edge is short enough.
-void appendSplit(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
-                 double max_edge2, int depth, std::vector<Eigen::Vector3d>& out) {
-  const double ab = (b - a).squaredNorm(), bc = (c - b).squaredNorm(), ca = (a - c).squaredNorm();
-  const double longest = std::max({ab, bc, ca});
-  if (longest <= max_edge2 || depth >= 24) {
-    out.insert(out.end(), {a, b, c});
-    return;
-  }
-  if (longest == ab) {
-    const Eigen::Vector3d m = 0.5 * (a + b);
-    appendSplit(a, m, c, max_edge2, depth + 1, out);
-    appendSplit(m, b, c, max_edge2, depth + 1, out);
-  } else if (longest == bc) {
-    const Eigen::Vector3d m = 0.5 * (b + c);
-    appendSplit(a, b, m, max_edge2, depth + 1, out);
-    appendSplit(a, m, c, max_edge2, depth + 1, out);
-  } else {
-    const Eigen::Vector3d m = 0.5 * (c + a);
-    appendSplit(a, b, m, max_edge2, depth + 1, out);
-    appendSplit(m, b, c, max_edge2, depth + 1, out);
-  }
-}
-}  // namespace
-
 SurfaceSphereTree::SurfaceSphereTree(const TriangleMesh& mesh, double max_edge_mm) {
   requireValidMesh(mesh, "SurfaceSphereTree");
-  const double max_edge2 = max_edge_mm > 0 ? max_edge_mm * max_edge_mm : INFINITY;
   for (std::size_t t = 0; t < mesh.triangleCount(); ++t)
-    appendSplit(mesh.corner(t, 0), mesh.corner(t, 1), mesh.corner(t, 2), max_edge2, 0, corners_);
+    appendSplitTriangle(mesh.corner(t, 0), mesh.corner(t, 1), mesh.corner(t, 2), max_edge_mm,
+                        corners_);
   const std::size_t n = corners_.size() / 3;
   std::vector<Eigen::Vector3d> centroids(n);
   for (std::size_t t = 0; t < n; ++t)

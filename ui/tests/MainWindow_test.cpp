@@ -44,16 +44,10 @@ class MainWindowTest : public QObject {
   PlannerDialog& dialog() { return *window_->plannerDialog(); }
   template <typename T>
   T* child(const char* name) {
-    T* w = dialog().findChild<T*>(name);
-    if (!w) qFatal("no widget '%s' in the planner dialog", name);
-    return w;
+    return test::namedChild<T>(dialog(), name);
   }
-  // Types into a field the way a user does: select all, then type.
   void type(const char* field, const QString& text) {
-    auto* edit = child<QLineEdit>(field);
-    edit->selectAll();
-    QTest::keyClick(edit, Qt::Key_Backspace);
-    QTest::keyClicks(edit, text);
+    test::typeInto(child<QLineEdit>(field), text);
   }
   long generationShown() { return child<QLabel>("generationLabel")->text().toLong(); }
 

@@ -5,11 +5,18 @@
 #include <QElapsedTimer>
 #include <QMessageBox>
 #include <QSet>
+#include <QTest>
 #include <QTimer>
 #include <QUuid>
 #include <memory>
 
 namespace evograsp::ui::test {
+
+void typeInto(QLineEdit* edit, const QString& text) {
+  edit->selectAll();
+  QTest::keyClick(edit, Qt::Key_Backspace);
+  QTest::keyClicks(edit, text);
+}
 
 int distinctColours(const QImage& image, int cap) {
   QSet<QRgb> colours;

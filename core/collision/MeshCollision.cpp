@@ -10,6 +10,7 @@
 
 #include "core/Errors.h"
 #include "core/collision/SphereCover.h"
+#include "core/geometry/ClosestPoint.h"
 
 namespace evograsp {
 
@@ -66,33 +67,10 @@ std::pair<Vec3, Vec3> spanOf(const Vec3 (&t)[3]) {
   return {t[2], t[0]};
 }
 
-// Squared distance between segments [p0,p1] and [q0,q1] (Ericson, Real-Time Collision Detection
-// 5.1.9), including the point cases.
+// Squared distance between segments [p0,p1] and [q0,q1], including the point cases.
 double segmentSegmentDistance2(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1) {
-  const Vec3 d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
-  const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
-  double s = 0.0, t = 0.0;
-  if (a <= 0.0 && e <= 0.0) return r.squaredNorm();
-  if (a <= 0.0) {
-    t = std::clamp(f / e, 0.0, 1.0);
-  } else {
-    const double c = d1.dot(r);
-    if (e <= 0.0) {
-      s = std::clamp(-c / a, 0.0, 1.0);
-    } else {
-      const double b = d1.dot(d2), denom = a * e - b * b;
-      s = denom > 0.0 ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
-      t = (b * s + f) / e;
-      if (t < 0.0) {
-        t = 0.0;
-        s = std::clamp(-c / a, 0.0, 1.0);
-      } else if (t > 1.0) {
-        t = 1.0;
-        s = std::clamp((b - c) / a, 0.0, 1.0);
-      }
-    }
-  }
-  return (p0 + s * d1 - (q0 + t * d2)).squaredNorm();
+  Vec3 c1, c2;
+  return closestPointsOnSegments(p0, p1, q0, q1, c1, c2);
 }
 
 // Exact (up to rounding) triangle-triangle intersection, touching included. Separating-axis

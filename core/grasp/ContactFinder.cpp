@@ -10,38 +10,11 @@ namespace evograsp {
 
 namespace {
 
-// Closest points of segments [p1, q1] and [p2, q2] (the clamped parametric solution).
+// Closest points of segments [p1, q1] and [p2, q2] and their distance.
 double closestPointsSegments(const Eigen::Vector3d& p1, const Eigen::Vector3d& q1,
                              const Eigen::Vector3d& p2, const Eigen::Vector3d& q2,
                              Eigen::Vector3d& c1, Eigen::Vector3d& c2) {
-  const Eigen::Vector3d d1 = q1 - p1, d2 = q2 - p2, r = p1 - p2;
-  const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
-  constexpr double kTiny = 1e-18;
-  double s = 0, t = 0;
-  if (a <= kTiny && e <= kTiny) {
-    s = t = 0;
-  } else if (a <= kTiny) {
-    t = std::clamp(f / e, 0.0, 1.0);
-  } else {
-    const double c = d1.dot(r);
-    if (e <= kTiny) {
-      s = std::clamp(-c / a, 0.0, 1.0);
-    } else {
-      const double b = d1.dot(d2), denom = a * e - b * b;
-      s = denom > kTiny ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
-      t = (b * s + f) / e;
-      if (t < 0) {
-        t = 0;
-        s = std::clamp(-c / a, 0.0, 1.0);
-      } else if (t > 1) {
-        t = 1;
-        s = std::clamp((b - c) / a, 0.0, 1.0);
-      }
-    }
-  }
-  c1 = p1 + d1 * s;
-  c2 = p2 + d2 * t;
-  return (c1 - c2).norm();
+  return std::sqrt(closestPointsOnSegments(p1, q1, p2, q2, c1, c2, 1e-18));
 }
 
 struct Candidate {

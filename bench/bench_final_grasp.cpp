@@ -20,6 +20,13 @@ namespace {
 struct Workload {
   std::unique_ptr<GraspProblem> problem;
   std::vector<double> near;
+
+  std::size_t count() const { return near.size() / dimension(); }
+  // The k-th pre-grasp, cycling.
+  const double* state(std::size_t k) const { return near.data() + (k % count()) * dimension(); }
+
+ private:
+  std::size_t dimension() const { return static_cast<std::size_t>(problem->space().size()); }
 };
 
 Workload& workload(const fs::path& hand, const fs::path& object) {
@@ -37,17 +44,16 @@ void run(benchmark::State& bench, const fs::path& hand, const fs::path& object) 
   Workload& w = workload(hand, object);
   FinalGraspObjective objective(*w.problem);
   objective.prepare(1);
-  const auto n = static_cast<std::size_t>(w.problem->space().size());
-  const std::size_t count = w.near.size() / n;
   std::size_t i = 0;
   long fc = 0;
   for (auto _ : bench) {
-    const Evaluation e = objective.evaluate(w.near.data() + (i++ % count) * n, 0);
+    const Evaluation e = objective.evaluate(w.state(i++), 0);
     fc += e.legal && e.energy < 0;
     benchmark::DoNotOptimize(e);
   }
   bench.SetItemsProcessed(static_cast<int64_t>(i));
-  bench.counters["force_closure_fraction"] = i ? static_cast<double>(fc) / static_cast<double>(i) : 0;
+  bench.counters["force_closure_fraction"] =
+      i ? static_cast<double>(fc) / static_cast<double>(i) : 0;
 }
 
 // The phases alone, on the same pre-grasps: where the time of a complete evaluation goes.
@@ -55,12 +61,10 @@ void executePhase(benchmark::State& bench, const fs::path& hand, const fs::path&
   Workload& w = workload(hand, object);
   const GraspProblem& p = *w.problem;
   EvaluationScratch scratch(p);
-  const auto n = static_cast<std::size_t>(p.space().size());
-  const std::size_t count = w.near.size() / n;
   Eigen::VectorXd dofs(p.hand().dofCount());
   std::size_t i = 0;
   for (auto _ : bench) {
-    const double* state = w.near.data() + (i++ % count) * n;
+    const double* state = w.state(i++);
     p.space().dofValues(state, dofs);
     benchmark::DoNotOptimize(
         executeGrasp(p, p.space().handPose(state), dofs, GraspExecutionOptions{}, scratch));
@@ -73,13 +77,12 @@ void contactAndHullPhases(benchmark::State& bench, const fs::path& hand, const f
   Workload& w = workload(hand, object);
   const GraspProblem& p = *w.problem;
   EvaluationScratch scratch(p);
-  const auto n = static_cast<std::size_t>(p.space().size());
-  const std::size_t count = w.near.size() / n;
+  const std::size_t count = w.count();
   Eigen::VectorXd dofs(p.hand().dofCount());
   std::vector<ExecutedGrasp> grasps;
   std::vector<std::vector<GraspContact>> contacts;
   for (std::size_t k = 0; k < count; ++k) {
-    const double* state = w.near.data() + k * n;
+    const double* state = w.state(k);
     p.space().dofValues(state, dofs);
     grasps.push_back(
         executeGrasp(p, p.space().handPose(state), dofs, GraspExecutionOptions{}, scratch));
@@ -134,26 +137,25 @@ int main(int argc, char** argv) {
                        own / "objects" / (std::string(o) + ".xml"));
   }
   for (const auto& [name, hand, object] : cases)
-    benchmark::RegisterBenchmark(("FinalGrasp/" + name).c_str(),
-                                 [hand = hand, object = object](benchmark::State& s) { run(s, hand, object); })
+    benchmark::RegisterBenchmark(
+        ("FinalGrasp/" + name).c_str(),
+        [hand = hand, object = object](benchmark::State& s) { run(s, hand, object); })
         ->UseRealTime()
         ->MinTime(2.0);
   for (const auto& [name, hand, object] : cases) {
-    benchmark::RegisterBenchmark(("Phase/execute/" + name).c_str(),
-                                 [hand = hand, object = object](benchmark::State& s) {
-                                   executePhase(s, hand, object);
-                                 })
-        ->MinTime(1.0);
-    benchmark::RegisterBenchmark(("Phase/contacts/" + name).c_str(),
-                                 [hand = hand, object = object](benchmark::State& s) {
-                                   contactAndHullPhases(s, hand, object, false);
-                                 })
-        ->MinTime(1.0);
-    benchmark::RegisterBenchmark(("Phase/wrench_space/" + name).c_str(),
-                                 [hand = hand, object = object](benchmark::State& s) {
-                                   contactAndHullPhases(s, hand, object, true);
-                                 })
-        ->MinTime(1.0);
+    benchmark::RegisterBenchmark(("Phase/execute/" + name).c_str(), [hand = hand, object = object](
+                                                                        benchmark::State& s) {
+      executePhase(s, hand, object);
+    })->MinTime(1.0);
+    benchmark::RegisterBenchmark(("Phase/contacts/" + name).c_str(), [hand = hand, object = object](
+                                                                         benchmark::State& s) {
+      contactAndHullPhases(s, hand, object, false);
+    })->MinTime(1.0);
+    benchmark::RegisterBenchmark(("Phase/wrench_space/" + name).c_str(), [hand = hand,
+                                                                          object = object](
+                                                                             benchmark::State& s) {
+      contactAndHullPhases(s, hand, object, true);
+    })->MinTime(1.0);
   }
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;

@@ -30,26 +30,31 @@ Eigen::Vector3d faceNormal(const TriangleBins& bins, int o) {
 }
 
 // Andrew's monotone chain on 2-D points; leaves the indices of the hull corners in `h` (`idx`
-// is working space).
-void hull2d(const std::vector<Eigen::Vector2d>& p, std::vector<std::size_t>& idx,
+// is working space). A point within `tolerance` of the line through the two corners before it
+// does not turn the outline and is dropped.
+void hull2d(const std::vector<Eigen::Vector2d>& p, double tolerance, std::vector<std::size_t>& idx,
             std::vector<std::size_t>& h) {
   idx.resize(p.size());
   for (std::size_t i = 0; i < p.size(); ++i) idx[i] = i;
   std::sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) {
     return p[a].x() < p[b].x() || (p[a].x() == p[b].x() && p[a].y() < p[b].y());
   });
-  const auto cross = [&](std::size_t o, std::size_t a, std::size_t b) {
-    return (p[a] - p[o]).x() * (p[b] - p[o]).y() - (p[a] - p[o]).y() * (p[b] - p[o]).x();
+  // Counter-clockwise turn o → a → b by more than the tolerance (cross / |ob| is the distance
+  // of a from the line o–b).
+  const auto turns = [&](std::size_t o, std::size_t a, std::size_t b) {
+    const Eigen::Vector2d oa = p[a] - p[o], ob = p[b] - p[o];
+    const double cross = oa.x() * ob.y() - oa.y() * ob.x();
+    return cross > std::max(1e-12, tolerance * ob.norm());
   };
   h.resize(2 * idx.size());
   std::size_t k = 0;
   for (std::size_t i : idx) {
-    while (k >= 2 && cross(h[k - 2], h[k - 1], i) <= 1e-12) --k;
+    while (k >= 2 && !turns(h[k - 2], h[k - 1], i)) --k;
     h[k++] = i;
   }
   for (std::size_t j = idx.size() - 1, t = k + 1; j-- > 0;) {
     const std::size_t i = idx[j];
-    while (k >= t && cross(h[k - 2], h[k - 1], i) <= 1e-12) --k;
+    while (k >= t && !turns(h[k - 2], h[k - 1], i)) --k;
     h[k++] = i;
   }
   h.resize(k > 1 ? k - 1 : k);
@@ -193,12 +198,16 @@ std::vector<GraspContact> findContacts(const GraspProblem& problem, const Eigen:
         });
     if (candidates.empty()) continue;
 
-    // One contact per 3 mm region of both bodies: the closest candidate stands for it.
+    // GraspIt!'s duplicate rule read literally: of two candidates within 3 mm of each other on
+    // both bodies, the farther goes, whether or not the closer one survives itself. So only
+    // local minima of the gap remain, one per contact region however far the region extends.
     std::sort(candidates.begin(), candidates.end(),
               [](const Candidate& a, const Candidate& c) { return a.distance < c.distance; });
     kept.clear();
-    for (const Candidate& c : candidates) {
-      const bool duplicate = std::any_of(kept.begin(), kept.end(), [&](const Candidate& k) {
+    for (std::size_t i = 0; i < candidates.size(); ++i) {
+      const Candidate& c = candidates[i];
+      const auto end = candidates.begin() + static_cast<std::ptrdiff_t>(i);
+      const bool duplicate = std::any_of(candidates.begin(), end, [&](const Candidate& k) {
         return (k.on_object - c.on_object).norm() < options.duplicate_mm &&
                (k.on_link - c.on_link).norm() < options.duplicate_mm;
       });
@@ -226,7 +235,7 @@ std::vector<GraspContact> findContacts(const GraspProblem& problem, const Eigen:
         b.flat.clear();
         for (std::size_t g : b.group)
           b.flat.emplace_back(kept[g].on_object.dot(u), kept[g].on_object.dot(v));
-        hull2d(b.flat, b.order, b.hull);
+        hull2d(b.flat, options.outline_tolerance_mm, b.order, b.hull);
         b.corners.clear();
         for (std::size_t h : b.hull) b.corners.push_back(b.group[h]);
       }

@@ -149,6 +149,7 @@ class Closer {
       b_.q0 = q;
       b_.x0 = x;
       advance(step);
+      ++g_.close_steps;
       if (clear()) {
         consumeBounds(step);
         time += step;
@@ -344,6 +345,7 @@ class Closer {
 
   // The links and pairs markChecks chose; the others are certified clear for the whole step.
   bool clear() const {
+    ++g_.close_checks;
     for (std::size_t l = 0; l < links(); ++l)
       if (b_.check_link[l] && linkHits(l)) return false;
     for (std::size_t k = 0; k < b_.check_pair.size(); ++k)

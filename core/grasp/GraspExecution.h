@@ -29,7 +29,11 @@ struct ExecutedGrasp {
   bool pre_grasp_collides = false;  // nothing was moved
   bool approach_made_contact = false;
   double approach_mm = 0.0;
-  double close_iterations = 0.0;   // in GraspIt! autoGrasp steps
+  double close_iterations = 0.0;  // in GraspIt! autoGrasp steps
+  // Work done while closing, for benchmarks: motion steps taken, and configurations checked
+  // for collision (the steps' ends plus the bisection's probes).
+  int close_steps = 0;
+  int close_checks = 0;
   std::vector<int> stopped_links;  // links stopped by contact while closing
   std::string note;
 };

@@ -29,6 +29,7 @@ TEST(GraspItAutoGrasp, ForceClosureAndEpsilonAgree) {
   options.contacts.soft_fingers = true;
 
   int compared = 0, agree = 0, both_fc = 0, ours_fc = 0, theirs_fc = 0;
+  long our_contacts = 0, their_contacts = 0;
   std::vector<double> eps_error, dof_error;
   for (const auto& combination : data["combinations"]) {
     const GraspProblem problem(io::loadHand(root / combination["hand"].get<std::string>()),
@@ -47,6 +48,8 @@ TEST(GraspItAutoGrasp, ForceClosureAndEpsilonAgree) {
       ++compared;
       ++local;
       ours_fc += f.quality.force_closure;
+      our_contacts += static_cast<long>(f.contacts.size());
+      their_contacts += g["num_contacts"].get<long>();
       theirs_fc += theirs;
       if (f.quality.force_closure == theirs) {
         ++agree;
@@ -78,7 +81,9 @@ TEST(GraspItAutoGrasp, ForceClosureAndEpsilonAgree) {
   std::cout << "force closure: ours " << ours_fc << ", GraspIt! " << theirs_fc << ", agree "
             << agree << " of " << compared << "; median relative epsilon error over " << both_fc
             << " shared FC grasps " << median(eps_error) << "; median final-DOF difference "
-            << median(dof_error) << " rad\n";
+            << median(dof_error) << " rad; contacts per grasp: ours "
+            << static_cast<double>(our_contacts) / compared << ", GraspIt! "
+            << static_cast<double>(their_contacts) / compared << "\n";
   ASSERT_GT(compared, 250);
   EXPECT_GE(agree, 0.9 * compared);
   ASSERT_GT(both_fc, 10);

@@ -201,17 +201,23 @@ std::vector<GraspContact> findContacts(const GraspProblem& problem, const Eigen:
     // GraspIt!'s duplicate rule read literally: of two candidates within 3 mm of each other on
     // both bodies, the farther goes, whether or not the closer one survives itself. So only
     // local minima of the gap remain, one per contact region however far the region extends.
+    // Between equal gaps (a flat patch) the first kept one decides, so the patch stays sampled.
     std::sort(candidates.begin(), candidates.end(),
               [](const Candidate& a, const Candidate& c) { return a.distance < c.distance; });
     kept.clear();
+    b.used.assign(candidates.size(), false);
     for (std::size_t i = 0; i < candidates.size(); ++i) {
       const Candidate& c = candidates[i];
-      const auto end = candidates.begin() + static_cast<std::ptrdiff_t>(i);
-      const bool duplicate = std::any_of(candidates.begin(), end, [&](const Candidate& k) {
-        return (k.on_object - c.on_object).norm() < options.duplicate_mm &&
-               (k.on_link - c.on_link).norm() < options.duplicate_mm;
-      });
-      if (!duplicate) kept.push_back(c);
+      bool duplicate = false;
+      for (std::size_t k = 0; k < i && !duplicate; ++k) {
+        const Candidate& e = candidates[k];
+        duplicate = (b.used[k] || e.distance < c.distance - options.equal_gap_mm) &&
+                    (e.on_object - c.on_object).norm() < options.duplicate_mm &&
+                    (e.on_link - c.on_link).norm() < options.duplicate_mm;
+      }
+      if (duplicate) continue;
+      b.used[i] = true;
+      kept.push_back(c);
     }
 
     // A flat patch (shared normal) is represented by the corners of its outline.

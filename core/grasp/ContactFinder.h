@@ -9,8 +9,11 @@
 namespace evograsp {
 
 struct ContactFinderOptions {
-  double threshold_mm = 0.2;          // GraspIt!'s Contact::THRESHOLD
-  double duplicate_mm = 3.0;          // a candidate this close on both bodies to a closer one goes
+  double threshold_mm = 0.2;  // GraspIt!'s Contact::THRESHOLD
+  double duplicate_mm = 3.0;  // a candidate this close on both bodies to a closer one goes
+  // Gaps closer than this count as equal: a flat face resting on a flat face keeps the outline
+  // of its patch instead of the one candidate that rounding makes closest.
+  double equal_gap_mm = 0.01;
   double same_normal_dot = 1 - 1e-3;  // normals this parallel form one contact patch
   // A patch point this close to the line through its outline neighbours is not a corner: points
   // along a link edge resting on a faceted curved surface are collinear but for the facets.

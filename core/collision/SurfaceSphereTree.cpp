@@ -124,7 +124,7 @@ bool SurfaceSphereTree::touches(const Eigen::Isometry3d& X_OM, const MeshDistanc
   while (top > 0) {
     const auto index = static_cast<std::size_t>(stack[--top]);
     const Node& node = nodes_[index];
-    if (field.distanceLowerBound(X_OM * node.center) > node.radius) continue;
+    if (field.tightLowerBound(X_OM * node.center) > node.radius) continue;
     // Boxes much larger than a bin cell span too many cells, or meet a curved part of the
     // surface, to pass the slab test (near contact under 15 % do, for some 300 instructions
     // each): their children are tested instead.

@@ -23,6 +23,8 @@ namespace {
 // candidate list grows only slowly with its size.
 constexpr std::size_t kMaxFineCells = 1'500'000;
 constexpr std::size_t kMaxCoarseCells = 150'000;
+constexpr std::size_t kMaxMidCells = 150'000;
+constexpr std::size_t kMaxMidBytes = 64u << 20;
 // Dense meshes give long outer lists (the curvature of the mesh seen across a big cell); past
 // this the outer grid is dropped and far queries go to the tree, slower but exact.
 constexpr std::size_t kMaxCoarseBytes = 160u << 20;
@@ -34,6 +36,9 @@ constexpr double kNormalScale = 32767.0;
 constexpr double kNormalSlack = 1e-4;
 // The median-split tree has depth ~log2(n / leaf); 64 levels cover any mesh that fits in memory.
 constexpr int kBvhStackSize = 128;
+// Covers the rounding in a plane bound: float normals scaled by the cell (relative 6e-8 of an
+// offset of at most ~2 cells) and double arithmetic; cells are at most a few hundred mm.
+constexpr double kPlaneSlackMm = 1e-5;
 
 double boxDistance2(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
                     const Eigen::Vector3d& p) {
@@ -83,10 +88,12 @@ Aabb MeshDistanceField::Grid::bounds() const {
 
 MeshDistanceField::MeshDistanceField(const TriangleMesh& mesh, Options options) {
   if (mesh.empty()) throw InvalidArgument("MeshDistanceField: the mesh has no triangles");
-  if (!(options.cell_mm > 0.0) || !(options.coarse_cell_mm > 0.0) ||
-      !std::isfinite(options.cell_mm) || !std::isfinite(options.coarse_cell_mm))
+  if (!(options.cell_mm > 0.0) || !(options.coarse_cell_mm > 0.0) || !(options.mid_cell_mm > 0.0) ||
+      !std::isfinite(options.mid_cell_mm) || !std::isfinite(options.cell_mm) ||
+      !std::isfinite(options.coarse_cell_mm))
     throw InvalidArgument("MeshDistanceField: cell sizes must be positive and finite");
   if (!(options.margin_mm >= 0.0) || !(options.coarse_margin_mm >= 0.0) ||
+      !(options.mid_margin_mm >= 0.0) || !std::isfinite(options.mid_margin_mm) ||
       !std::isfinite(options.margin_mm) || !std::isfinite(options.coarse_margin_mm))
     throw InvalidArgument("MeshDistanceField: margins must be non-negative and finite");
   if (mesh.triangles.size() > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
@@ -139,10 +146,18 @@ MeshDistanceField::MeshDistanceField(const TriangleMesh& mesh, Options options) 
     grid.origin = mesh_bounds_.center() - 0.5 * dims.cast<double>() * cell;
   };
   layout(fine_, options.margin_mm, options.cell_mm, kMaxFineCells);
-  fillGrid(fine_, nullptr, false);
+  fillGrid(fine_, nullptr, false, true);
   if (options.coarse_margin_mm > options.margin_mm) {
+    if (options.mid_margin_mm > options.margin_mm &&
+        options.mid_margin_mm < options.coarse_margin_mm) {
+      layout(mid_, options.mid_margin_mm, options.mid_cell_mm, kMaxMidCells);
+      fillGrid(mid_, &fine_, false, true);
+      if (mid_.candidates.size() * sizeof(Candidate) > kMaxMidBytes) mid_ = Grid{};
+    }
+    // Filled around the fine grid alone, as before the middle grid existed: its centre bounds
+    // feed distanceLowerBound, which must not change with the middle grid.
     layout(coarse_, options.coarse_margin_mm, options.coarse_cell_mm, kMaxCoarseCells);
-    fillGrid(coarse_, &fine_, true);
+    fillGrid(coarse_, &fine_, true, false);
     if (coarse_.candidates.size() * sizeof(Candidate) > kMaxCoarseBytes) coarse_ = Grid{};
   }
 }
@@ -396,8 +411,56 @@ void MeshDistanceField::gather(const Eigen::Vector3d& c, double half_side,
   near.resize(kept);
 }
 
-void MeshDistanceField::fillGrid(Grid& grid, const Grid* inner, bool refine) const {
+MeshDistanceField::CellPlane MeshDistanceField::cellPlane(const std::vector<Near>& near,
+                                                          const Eigen::Vector3d& c,
+                                                          double half_side, double eps,
+                                                          double cell) {
+  // n_t for each candidate; none on the triangle itself (the centre lies on it, so d_t = 0 and
+  // dist(p, t) >= 0 >= 0 + n_t.(p - c) - |n_t - n|_1 h holds with n_t = 0 for any n).
+  // As in gather: a query on a cell face may be assigned to either neighbour.
+  const double reach = half_side * (1.0 + 1e-9) + 1e-9;
+  const auto normalOf = [&](const Near& e) -> Eigen::Vector3d {
+    return e.distance > eps ? Eigen::Vector3d((c - e.point) / e.distance) : Eigen::Vector3d::Zero();
+  };
+  const auto offsetFor = [&](const Eigen::Vector3d& n) {
+    double a = std::numeric_limits<double>::infinity();
+    for (const Near& e : near) {
+      const double d = e.distance > eps ? e.distance : 0.0;
+      a = std::min(a, d - (normalOf(e) - n).lpNorm<1>() * reach);
+    }
+    return a;
+  };
+  // The plane is chosen among the normals of the nearest few candidates: the one whose worst
+  // candidate costs the least. Normals are rounded to float first, so a is exact for them.
+  constexpr std::size_t kTried = 4;
+  Eigen::Vector3d best_n = Eigen::Vector3d::Zero();
+  double best_a = offsetFor(best_n);
+  for (std::size_t i = 0; i < near.size() && i < kTried; ++i) {
+    const Eigen::Vector3d n = normalOf(near[i]).cast<float>().cast<double>();
+    const double a = offsetFor(n);
+    if (a > best_a) {
+      best_a = a;
+      best_n = n;
+    }
+  }
+  // Slack for the rounding of the query's offset and of the distances computed here.
+  best_a -= kPlaneSlackMm + 1e-9 * std::abs(best_a);
+  float a = static_cast<float>(best_a);
+  if (static_cast<double>(a) > best_a)
+    a = std::nextafter(a, -std::numeric_limits<float>::infinity());
+  // Scaled by the cell edge: the query applies it to the offset in cell units. The product is
+  // rounded, so the applied normal differs from best_n by a relative 6e-8, covered by the slack
+  // as |n.(p - c)| <= 2 h there.
+  CellPlane plane{{static_cast<float>(best_n.x() * cell), static_cast<float>(best_n.y() * cell),
+                   static_cast<float>(best_n.z() * cell)},
+                  a};
+  return plane;
+}
+
+void MeshDistanceField::fillGrid(Grid& grid, const Grid* inner, bool refine, bool planes) const {
   const std::size_t cells = grid.cellCount();
+  grid.bricks = (grid.dims.array() + 3) / 4;
+  if (planes) grid.planes.assign(64 * static_cast<std::size_t>(grid.bricks.prod()), CellPlane{});
   const Aabb inner_box = inner ? inner->bounds() : Aabb{};
   const double half_side = 0.5 * grid.cell;
   const auto insideInner = [&](const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
@@ -472,6 +535,9 @@ void MeshDistanceField::fillGrid(Grid& grid, const Grid* inner, bool refine) con
               }
               result.candidates.push_back(candidate);
             }
+            if (planes)
+              grid.planes[Grid::brickIndex(x, y, z, grid.bricks)] =
+                  cellPlane(near, c, half_side, eps, grid.cell);
             result.cells.push_back(cell);
             counts[cell] = static_cast<std::uint32_t>(near.size());
           }
@@ -503,7 +569,6 @@ void MeshDistanceField::fillGrid(Grid& grid, const Grid* inner, bool refine) con
   }
   // Lists are sorted by the (rounded-down) distance from the cell centre, so the first entry is
   // the centre's distance to the mesh.
-  grid.bricks = (grid.dims.array() + 3) / 4;
   grid.centre_distance.assign(64 * static_cast<std::size_t>(grid.bricks.prod()), 0);
   for (int z = 0; z < grid.dims.z(); ++z)
     for (int y = 0; y < grid.dims.y(); ++y)
@@ -592,6 +657,10 @@ void MeshDistanceField::prefetch(const Eigen::Vector3d& p_O, int stage) const {
 ClosestPointResult MeshDistanceField::closest(const Eigen::Vector3d& p_O) const {
   std::size_t cell = 0;
   if (fine_.locate(p_O, cell)) return queryGrid(fine_, cell, p_O);
+  // Cells of the middle grid inside the fine one are empty; only points on the fine grid's
+  // upper faces can land in them, and those go on to the outer grid.
+  if (mid_.locate(p_O, cell) && mid_.offsets[cell + 1] > mid_.offsets[cell])
+    return queryGrid(mid_, cell, p_O);
   if (coarse_.locate(p_O, cell) && coarse_.offsets[cell + 1] > coarse_.offsets[cell])
     return queryGrid(coarse_, cell, p_O);
   if (!p_O.allFinite()) throw InvalidArgument("MeshDistanceField: non-finite query point");
@@ -607,11 +676,11 @@ std::size_t MeshDistanceField::memoryBytes() const {
   const auto grid = [](const Grid& g) {
     return g.offsets.capacity() * sizeof(std::uint32_t) +
            g.centre_distance.capacity() * sizeof(std::uint16_t) +
-           g.candidates.capacity() * sizeof(Candidate);
+           g.planes.capacity() * sizeof(CellPlane) + g.candidates.capacity() * sizeof(Candidate);
   };
   return sizeof(*this) + triangles_.capacity() * sizeof(Triangle) +
          triangle_boxes_.capacity() * sizeof(Aabb) + bvh_order_.capacity() * sizeof(int) +
-         bvh_.capacity() * sizeof(BvhNode) + grid(fine_) + grid(coarse_);
+         bvh_.capacity() * sizeof(BvhNode) + grid(fine_) + grid(mid_) + grid(coarse_);
 }
 
 }  // namespace evograsp

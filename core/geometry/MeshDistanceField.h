@@ -16,6 +16,13 @@ struct MeshDistanceFieldOptions {
   double margin_mm = 20;          // fine grid reach beyond the mesh bounds
   double coarse_cell_mm = 8;      // outer grid cell edge (enlarged to fit its cell budget)
   double coarse_margin_mm = 700;  // outer grid reach beyond the mesh bounds
+  // Last, so that positional initialisers of the four fields above keep their meaning.
+  // Middle grid between the fine and outer ones, built only when there is an outer grid and
+  // mid_margin_mm lies between the other two margins: the contact energy's queries a few cm
+  // from the object and the collision test's large tree nodes otherwise reach the outer grid,
+  // whose big cells hold long lists and give loose bounds.
+  double mid_cell_mm = 6;
+  double mid_margin_mm = 80;
 };
 
 // Exact closest point on a triangle mesh, precomputed for repeated queries (the contact energy
@@ -56,6 +63,20 @@ class MeshDistanceField {
     return d.norm();
   }
 
+  // A lower bound of distance(p_O) that is nearly exact within a few cells of a smooth surface,
+  // for culling many nearby points (the collision test's tree walk). Inside the fine grid it is
+  // the cell's plane bound a + n.(p - c) (see CellPlane) or the centre bound, whichever is
+  // larger; elsewhere it equals distanceLowerBound. Costs a 16-byte read more than that one.
+  double tightLowerBound(const Eigen::Vector3d& p_O) const {
+    double bound;
+    if (fine_.planeBound(p_O, bound) || mid_.planeBound(p_O, bound) ||
+        coarse_.centreBound(p_O, bound))
+      return bound;
+    const Eigen::Vector3d d =
+        (mesh_bounds_.min - p_O).cwiseMax(p_O - mesh_bounds_.max).cwiseMax(0.0);
+    return d.norm();
+  }
+
   // Fills `out` with every triangle within distance `radius` of p_O (exact point-triangle
   // distance). `out` is cleared first; no allocation once its capacity suffices.
   void trianglesNear(const Eigen::Vector3d& p_O, double radius, std::vector<int>& out) const;
@@ -72,6 +93,8 @@ class MeshDistanceField {
   double coarseCellMm() const { return coarse_.cell; }
   Aabb fineBounds() const { return fine_.bounds(); }
   Aabb coarseBounds() const { return coarse_.bounds(); }
+  double midCellMm() const { return mid_.cell; }
+  Aabb midBounds() const { return mid_.bounds(); }
   std::size_t fineCandidateCount() const { return fine_.candidates.size(); }
   std::size_t coarseCandidateCount() const { return coarse_.candidates.size(); }
 
@@ -93,6 +116,17 @@ class MeshDistanceField {
     std::int16_t normal[3];  // n * kNormalScale
     std::int16_t unused;
   };
+  // A plane bound of one cell: every triangle t that can be closest in the cell satisfies
+  // dist(p, t) >= d_t + n_t.(p - c) (the distance to a convex set lies above its tangent
+  // planes) and n_t.(p - c) >= n.(p - c) - |n_t - n|_1 h for p in the cell (half side h), so
+  // dist(p) >= a + n.(p - c) with a = min_t (d_t - |n_t - n|_1 h). Near a smooth surface the
+  // n_t nearly agree and the bound is within a small fraction of a cell of the true distance,
+  // where the centre bound loses up to the half diagonal. n is stored scaled by the cell edge
+  // and applied to the offset in cell units, (p - origin) / cell - (index + 0.5).
+  struct CellPlane {
+    float n[3];
+    float a;
+  };
   struct Grid {
     Eigen::Vector3d origin = Eigen::Vector3d::Zero();
     double cell = 0;
@@ -105,6 +139,7 @@ class MeshDistanceField {
     // Stored as 16-bit values in 4x4x4 bricks: the collision test asks for runs of nearby
     // points, which then mostly hit the same cache lines.
     std::vector<std::uint16_t> centre_distance;
+    std::vector<CellPlane> planes;  // same layout as centre_distance; fine grid only
     Eigen::Vector3i bricks = Eigen::Vector3i::Zero();
     double inv_cell = 0;
 
@@ -135,6 +170,27 @@ class MeshDistanceField {
       bound = d > 0.0 ? d : 0.0;
       return true;
     }
+    // Only for a grid with planes (fine and middle; false when absent, as dims are then 0):
+    // the larger of the plane and centre bounds.
+    bool planeBound(const Eigen::Vector3d& p, double& bound) const {
+      const Eigen::Vector3d f = (p - origin) * inv_cell;
+      if (!(f.x() >= 0.0 && f.y() >= 0.0 && f.z() >= 0.0 && f.x() < dims.x() && f.y() < dims.y() &&
+            f.z() < dims.z()))
+        return false;
+      const int ix = static_cast<int>(f.x()), iy = static_cast<int>(f.y()),
+                iz = static_cast<int>(f.z());
+      const Eigen::Vector3d u = f - (Eigen::Vector3d(ix, iy, iz).array() + 0.5).matrix();
+      const std::size_t at = brickIndex(ix, iy, iz, bricks);
+      const CellPlane& plane = planes[at];
+      const double d = static_cast<double>(plane.a) + static_cast<double>(plane.n[0]) * u.x() +
+                       static_cast<double>(plane.n[1]) * u.y() +
+                       static_cast<double>(plane.n[2]) * u.z();
+      const double centre =
+          static_cast<double>(centre_distance[at]) * (1.0 / kDistanceScale) - u.norm() * cell;
+      const double best = d > centre ? d : centre;
+      bound = best > 0.0 ? best : 0.0;
+      return true;
+    }
     std::size_t cellCount() const {
       return static_cast<std::size_t>(dims.x()) * static_cast<std::size_t>(dims.y()) *
              static_cast<std::size_t>(dims.z());
@@ -145,7 +201,8 @@ class MeshDistanceField {
   };
 
   void buildBvh();
-  void fillGrid(Grid& grid, const Grid* inner, bool refine) const;
+  // `planes` also fills grid.planes (only where every cell has its list, i.e. no inner grid).
+  void fillGrid(Grid& grid, const Grid* inner, bool refine, bool planes) const;
   struct Near {
     int triangle;
     double distance;
@@ -156,6 +213,9 @@ class MeshDistanceField {
   // `refine` repeats the final test on the 8 half-size sub-cubes.
   void gather(const Eigen::Vector3d& c, double half_side, const std::vector<Near>* source,
               bool refine, int& seed, std::vector<Near>& near) const;
+  // The plane bound of the cell centred at c, from its complete candidate list `near`.
+  static CellPlane cellPlane(const std::vector<Near>& near, const Eigen::Vector3d& c,
+                             double half_side, double eps, double cell);
   double triangleDistance2(int t, const Eigen::Vector3d& p, Eigen::Vector3d& q) const;
   // Exact nearest triangle through the tree; best2/best_triangle carry an initial bound.
   void bvhNearest(const Eigen::Vector3d& p, double& best2, int& best_triangle) const;
@@ -169,7 +229,8 @@ class MeshDistanceField {
   std::vector<BvhNode> bvh_;
   Aabb mesh_bounds_;
   Grid fine_;
-  Grid coarse_;
+  Grid mid_;     // absent (no cells) unless built; its planes cover only the cells it lists
+  Grid coarse_;  // its cells inside the fine grid are empty, whether or not mid_ exists
 };
 
 }  // namespace evograsp

@@ -136,6 +136,39 @@ TEST(MeshDistanceField, TorusMatchesBruteForceEverywhere) {
   EXPECT_EQ(crossCheck(torus, field, grown(field.coarseBounds(), 2000), 2000, rng), 2000);
 }
 
+// The middle grid answers exactly too, and the plane bounds (fine and middle grids) never
+// exceed the true distance, while staying close to it near a smooth surface.
+TEST(MeshDistanceField, MiddleGridAndTightBoundsAreExactAndBelowTheDistance) {
+  const TriangleMesh torus = makeTorus(40, 15, 48, 24);
+  const TriangleMesh shape = makeLShape();
+  for (const TriangleMesh* mesh : {&torus, &shape}) {
+    const MeshDistanceField field(*mesh);
+    ASSERT_GT(field.midCellMm(), 0.0);
+    std::mt19937 rng(5);
+    EXPECT_EQ(crossCheck(*mesh, field, field.midBounds(), 4000, rng), 4000);
+    double slack_near = 0;
+    int near_count = 0;
+    for (const Aabb& box : {grown(boundingBox(*mesh), 3), field.fineBounds(), field.midBounds(),
+                            field.coarseBounds()}) {
+      for (int i = 0; i < 20000; ++i) {
+        const Vector3d p = uniformIn(rng, box);
+        const double exact = closestPointBruteForce(*mesh, p).distance;
+        const double tight = field.tightLowerBound(p);
+        ASSERT_LE(tight, exact) << "at " << p.transpose();
+        EXPECT_GE(tight, 0.0);
+        if (mesh == &torus && exact < 3.0) {
+          slack_near += exact - tight;
+          ++near_count;
+        }
+      }
+    }
+    // The centre bound alone loses ~1 mm on average at 2 mm cells.
+    if (near_count > 0) {
+      EXPECT_LT(slack_near / near_count, 0.5);
+    }
+  }
+}
+
 TEST(MeshDistanceField, LShapeWithDegenerateTrianglesMatchesBruteForce) {
   const TriangleMesh shape = makeLShape();
   const MeshDistanceField field(shape, {1.5, 10, 6, 200});

@@ -153,34 +153,39 @@ class MeshDistanceField {
       return 64 * brick + static_cast<std::size_t>((ix & 3) | ((iy & 3) << 2) | ((iz & 3) << 4));
     }
 
-    // Any cell gives a valid bound (the distance is 1-Lipschitz), so rounding in the cell
-    // choice is harmless; only the range check matters.
-    bool centreBound(const Eigen::Vector3d& p, double& bound) const {
-      const Eigen::Vector3d f = (p - origin) * inv_cell;
+    // The cell holding p: f is p in cell units, i the cell's integer corner; false outside.
+    bool cellOf(const Eigen::Vector3d& p, Eigen::Vector3d& f, Eigen::Vector3i& i) const {
+      f = (p - origin) * inv_cell;
       if (!(f.x() >= 0.0 && f.y() >= 0.0 && f.z() >= 0.0 && f.x() < dims.x() && f.y() < dims.y() &&
             f.z() < dims.z()))
         return false;
-      const int ix = static_cast<int>(f.x()), iy = static_cast<int>(f.y()),
-                iz = static_cast<int>(f.z());
-      const Eigen::Vector3d c =
-          origin + (Eigen::Vector3d(ix, iy, iz).array() + 0.5).matrix() * cell;
-      const double d = static_cast<double>(centre_distance[brickIndex(ix, iy, iz, bricks)]) *
-                           (1.0 / kDistanceScale) -
-                       (p - c).norm();
+      i = Eigen::Vector3i(static_cast<int>(f.x()), static_cast<int>(f.y()),
+                          static_cast<int>(f.z()));
+      return true;
+    }
+
+    // Any cell gives a valid bound (the distance is 1-Lipschitz), so rounding in the cell
+    // choice is harmless; only the range check matters.
+    bool centreBound(const Eigen::Vector3d& p, double& bound) const {
+      Eigen::Vector3d f;
+      Eigen::Vector3i i;
+      if (!cellOf(p, f, i)) return false;
+      const Eigen::Vector3d c = origin + (i.cast<double>().array() + 0.5).matrix() * cell;
+      const double d =
+          static_cast<double>(centre_distance[brickIndex(i.x(), i.y(), i.z(), bricks)]) *
+              (1.0 / kDistanceScale) -
+          (p - c).norm();
       bound = d > 0.0 ? d : 0.0;
       return true;
     }
     // Only for a grid with planes (fine and middle; false when absent, as dims are then 0):
     // the larger of the plane and centre bounds.
     bool planeBound(const Eigen::Vector3d& p, double& bound) const {
-      const Eigen::Vector3d f = (p - origin) * inv_cell;
-      if (!(f.x() >= 0.0 && f.y() >= 0.0 && f.z() >= 0.0 && f.x() < dims.x() && f.y() < dims.y() &&
-            f.z() < dims.z()))
-        return false;
-      const int ix = static_cast<int>(f.x()), iy = static_cast<int>(f.y()),
-                iz = static_cast<int>(f.z());
-      const Eigen::Vector3d u = f - (Eigen::Vector3d(ix, iy, iz).array() + 0.5).matrix();
-      const std::size_t at = brickIndex(ix, iy, iz, bricks);
+      Eigen::Vector3d f;
+      Eigen::Vector3i i;
+      if (!cellOf(p, f, i)) return false;
+      const Eigen::Vector3d u = f - (i.cast<double>().array() + 0.5).matrix();
+      const std::size_t at = brickIndex(i.x(), i.y(), i.z(), bricks);
       const CellPlane& plane = planes[at];
       const double d = static_cast<double>(plane.a) + static_cast<double>(plane.n[0]) * u.x() +
                        static_cast<double>(plane.n[1]) * u.y() +

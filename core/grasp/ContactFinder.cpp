@@ -205,19 +205,21 @@ std::vector<GraspContact> findContacts(const GraspProblem& problem, const Eigen:
     std::sort(candidates.begin(), candidates.end(),
               [](const Candidate& a, const Candidate& c) { return a.distance < c.distance; });
     kept.clear();
-    b.used.assign(candidates.size(), false);
+    const auto near = [&](const Candidate& e, const Candidate& c) {
+      return (e.on_object - c.on_object).norm() < options.duplicate_mm &&
+             (e.on_link - c.on_link).norm() < options.duplicate_mm;
+    };
     for (std::size_t i = 0; i < candidates.size(); ++i) {
       const Candidate& c = candidates[i];
-      bool duplicate = false;
+      // The few kept ones settle most candidates; only then the closer dropped ones are scanned.
+      bool duplicate =
+          std::any_of(kept.begin(), kept.end(), [&](const Candidate& e) { return near(e, c); });
       for (std::size_t k = 0; k < i && !duplicate; ++k) {
         const Candidate& e = candidates[k];
-        duplicate = (b.used[k] || e.distance < c.distance - options.equal_gap_mm) &&
-                    (e.on_object - c.on_object).norm() < options.duplicate_mm &&
-                    (e.on_link - c.on_link).norm() < options.duplicate_mm;
+        if (!(e.distance < c.distance - options.equal_gap_mm)) break;  // sorted: none further
+        duplicate = near(e, c);
       }
-      if (duplicate) continue;
-      b.used[i] = true;
-      kept.push_back(c);
+      if (!duplicate) kept.push_back(c);
     }
 
     // A flat patch (shared normal) is represented by the corners of its outline.

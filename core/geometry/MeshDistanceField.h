@@ -139,7 +139,7 @@ class MeshDistanceField {
     // Stored as 16-bit values in 4x4x4 bricks: the collision test asks for runs of nearby
     // points, which then mostly hit the same cache lines.
     std::vector<std::uint16_t> centre_distance;
-    std::vector<CellPlane> planes;  // same layout as centre_distance; fine grid only
+    std::vector<CellPlane> planes;  // same layout as centre_distance; fine and middle grids
     Eigen::Vector3i bricks = Eigen::Vector3i::Zero();
     double inv_cell = 0;
 
@@ -206,7 +206,8 @@ class MeshDistanceField {
   };
 
   void buildBvh();
-  // `planes` also fills grid.planes (only where every cell has its list, i.e. no inner grid).
+  // `planes` also fills grid.planes for the cells that get a list (inside an inner grid none do;
+  // queries there are answered by the inner grid first).
   void fillGrid(Grid& grid, const Grid* inner, bool refine, bool planes) const;
   struct Near {
     int triangle;

@@ -18,7 +18,7 @@ double SurfaceSphereTree::distanceLowerBound(const Eigen::Isometry3d& X_OM,
   stack[top++] = 0;
   while (top > 0) {
     const Node& node = nodes_[static_cast<std::size_t>(stack[--top])];
-    const double node_bound = field.distanceLowerBound(X_OM * node.center) - node.radius;
+    const double node_bound = field.distanceLowerBound(X_OM * node.center()) - node.radius;
     if (node_bound >= best) continue;
     if (node.count > 0) {
       best = node_bound;

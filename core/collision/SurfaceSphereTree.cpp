@@ -34,7 +34,6 @@ SurfaceSphereTree::SurfaceSphereTree(const TriangleMesh& mesh, double max_edge_m
   for (std::size_t t = 0; t < n; ++t)
     centroids[t] = (corners_[3 * t] + corners_[3 * t + 1] + corners_[3 * t + 2]) / 3.0;
   nodes_.reserve(2 * n);
-  boxes_.reserve(2 * n);
   build(0, static_cast<int>(n), centroids);
 }
 
@@ -43,38 +42,63 @@ int SurfaceSphereTree::build(int begin, int end, std::vector<Eigen::Vector3d>& c
   Aabb box;
   for (int t = begin; t < end; ++t)
     for (int k = 0; k < 3; ++k) box.extend(corners_[static_cast<std::size_t>(3 * t + k)]);
-  Node node{box.center(), 0.0, begin, end - begin};
-  Box obb;
-  for (int t = begin; t < end; ++t)
-    for (int k = 0; k < 3; ++k)
-      node.radius = std::max(node.radius,
-                             (corners_[static_cast<std::size_t>(3 * t + k)] - node.center).norm());
-  node.radius = node.radius * (1.0 + 1e-12) + kSlackMm;
+  const auto corner = [&](int i) -> const Eigen::Vector3d& {
+    return corners_[static_cast<std::size_t>(i)];
+  };
+  Node node{};
+  node.first = begin;
+  node.count = end - begin;
   {
     Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
     for (int i = 3 * begin; i < 3 * end; ++i) {
-      const Eigen::Vector3d d = corners_[static_cast<std::size_t>(i)] - node.center;
+      const Eigen::Vector3d d = corner(i) - box.center();
       covariance += d * d.transpose();
     }
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
     Eigen::Matrix3d axes = solver.eigenvectors();
-    // Re-orthonormalised so that centre + axes * s describes exactly the box the extents bound.
     axes.col(0).normalize();
     axes.col(1) = (axes.col(1) - axes.col(0).dot(axes.col(1)) * axes.col(0)).normalized();
     axes.col(2) = axes.col(0).cross(axes.col(1));
     Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = -lo;
     for (int i = 3 * begin; i < 3 * end; ++i) {
-      const Eigen::Vector3d s = axes.transpose() * corners_[static_cast<std::size_t>(i)];
+      const Eigen::Vector3d s = axes.transpose() * corner(i);
       lo = lo.cwiseMin(s);
       hi = hi.cwiseMax(s);
     }
-    obb.center = axes * (0.5 * (lo + hi));
-    const Eigen::Vector3d half = (0.5 * (hi - lo)).array() * (1.0 + 1e-12) + kSlackMm;
-    obb.edges = axes * half.asDiagonal();
+    const Eigen::Vector3f cf = (axes * (0.5 * (lo + hi))).cast<float>();
+    for (int k = 0; k < 3; ++k) node.c[k] = cf[k];
+    const Eigen::Vector3d c = node.center();
+    // The float centre and edges describe a slightly different box than the double ones: the
+    // half extents are measured from the rounded centre, and then grown until the box of the
+    // rounded edges provably holds every corner.
+    Eigen::Vector3d half = Eigen::Vector3d::Zero();
+    double radius = 0;
+    for (int i = 3 * begin; i < 3 * end; ++i) {
+      half = half.cwiseMax((axes.transpose() * (corner(i) - c)).cwiseAbs());
+      radius = std::max(radius, (corner(i) - c).norm());
+    }
+    half = half.array() * (1.0 + 1e-12) + kSlackMm;
+    for (double grow = 1.0;; grow *= 1.0 + 1e-6) {
+      const Eigen::Matrix3f ef = (axes * (grow * half).asDiagonal()).cast<float>();
+      const Eigen::Matrix3d e = ef.cast<double>();
+      const Eigen::Matrix3d inverse = e.inverse();
+      bool holds = inverse.allFinite();
+      for (int i = 3 * begin; holds && i < 3 * end; ++i)
+        holds = (inverse * (corner(i) - c)).cwiseAbs().maxCoeff() <= 1.0 - 1e-9;
+      if (holds) {
+        for (int k = 0; k < 3; ++k)
+          for (int j = 0; j < 3; ++j) node.edges[3 * k + j] = ef(j, k);
+        break;
+      }
+      half = half.array() + 1e-9 * half.maxCoeff() + kSlackMm;
+    }
+    const double needed = radius * (1.0 + 1e-12) + kSlackMm;
+    float r = static_cast<float>(needed);
+    if (static_cast<double>(r) < needed) r = std::nextafter(r, INFINITY);
+    node.radius = r;
   }
   const int index = static_cast<int>(nodes_.size());
   nodes_.push_back(node);
-  boxes_.push_back(obb);
   if (end - begin <= kLeafSize) {
     nodes_[static_cast<std::size_t>(index)].first = begin;
     nodes_[static_cast<std::size_t>(index)].count = end - begin;
@@ -124,13 +148,13 @@ bool SurfaceSphereTree::touches(const Eigen::Isometry3d& X_OM, const MeshDistanc
   while (top > 0) {
     const auto index = static_cast<std::size_t>(stack[--top]);
     const Node& node = nodes_[index];
-    if (field.tightLowerBound(X_OM * node.center) > node.radius) continue;
+    const Eigen::Vector3d c = X_OM * node.center();
+    if (field.tightLowerBound(c) > node.radius) continue;
     // Boxes much larger than a bin cell span too many cells, or meet a curved part of the
     // surface, to pass the slab test (near contact under 15 % do, for some 300 instructions
     // each): their children are tested instead.
     if (node.radius <= kMaxBoxRadiusCells * bins.cellMm()) {
-      const Box& box = boxes_[index];
-      if (bins.boxClear(X_OM * box.center, X_OM.linear() * box.edges, kMaxBoxCells)) continue;
+      if (bins.boxClear(c, X_OM.linear() * node.edgeMatrix(), kMaxBoxCells)) continue;
     }
     if (node.count > 0) {
       for (int t = node.first; t < node.first + node.count; ++t) {
@@ -155,6 +179,9 @@ bool SurfaceSphereTree::touches(const Eigen::Isometry3d& X_OM, const MeshDistanc
     }
     // The median split bounds the depth by log2(triangles) + 1, far below the stack size.
     assert(top + 2 <= kStackSize);
+    // The left child follows its parent in memory; the right one is far off, and fetching it
+    // now overlaps that miss with the walk of the left subtree.
+    __builtin_prefetch(&nodes_[static_cast<std::size_t>(-node.count)]);
     stack[top++] = -node.count;  // right
     stack[top++] = node.first;   // left, visited first
   }

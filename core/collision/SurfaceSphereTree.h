@@ -56,7 +56,7 @@ class SurfaceSphereTree {
     stack[top++] = 0;
     while (top > 0) {
       const Node& node = nodes_[static_cast<std::size_t>(stack[--top])];
-      if (field.distanceLowerBound(X_OM * node.center) > node.radius + margin) continue;
+      if (field.distanceLowerBound(X_OM * node.center()) > node.radius + margin) continue;
       if (node.count > 0) {
         for (int t = node.first; t < node.first + node.count; ++t)
           f(X_OM * corners_[static_cast<std::size_t>(3 * t)],
@@ -70,24 +70,34 @@ class SurfaceSphereTree {
   }
 
  private:
-  struct Node {
-    Eigen::Vector3d center;
-    double radius;
+  // One cache line per node: near contact a query visits a few hundred nodes of a tree of
+  // megabytes, each a likely cache miss, so the sphere and the box it tests share a line.
+  // Stored in float, rounded outwards: the sphere and the box still enclose the node's (double)
+  // triangles. The sphere is centred on the box.
+  struct alignas(64) Node {
+    float c[3];
+    float radius;
+    // The box c + edges * s, |s_i| <= 1: edge k = (edges[3k], edges[3k+1], edges[3k+2]), the
+    // principal axes scaled by the half extents. Flat patches give thin boxes, which clear a
+    // nearly flush object surface where the sphere cannot.
+    float edges[9];
     int first;  // leaf: first triangle (corners_ index / 3); inner: left child
     int count;  // leaf: triangle count (> 0); inner: minus the right child's index
-  };
-  // A tight oriented box of a node's triangles (principal axes): flat patches give thin boxes,
-  // which clear a nearly flush object surface where the sphere cannot. Kept apart from the
-  // nodes, as only nodes that the sphere test fails to cull read it.
-  struct Box {
-    Eigen::Matrix3d edges;  // the principal axes scaled by the half extents
-    Eigen::Vector3d center;
+    Eigen::Vector3d center() const {
+      return Eigen::Vector3d(static_cast<double>(c[0]), static_cast<double>(c[1]),
+                             static_cast<double>(c[2]));
+    }
+    Eigen::Matrix3d edgeMatrix() const {
+      Eigen::Matrix3d e;
+      for (int k = 0; k < 3; ++k)
+        for (int i = 0; i < 3; ++i) e(i, k) = static_cast<double>(edges[3 * k + i]);
+      return e;
+    }
   };
   int build(int begin, int end, std::vector<Eigen::Vector3d>& centroids);
 
   std::vector<Eigen::Vector3d> corners_;  // 3 per triangle, in tree order
   std::vector<Node> nodes_;
-  std::vector<Box> boxes_;  // parallel to nodes_
 };
 
 }  // namespace evograsp

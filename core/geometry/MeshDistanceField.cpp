@@ -142,6 +142,7 @@ MeshDistanceField::MeshDistanceField(const TriangleMesh& mesh, Options options) 
     grid.dims = dims;
     grid.half_diagonal = 0.5 * std::sqrt(3.0) * cell;
     grid.inv_cell = 1.0 / cell;
+    grid.plane_scale = cell / kNormalScale;
     // Centred on the mesh so the rounding up of the cell count is shared by both sides.
     grid.origin = mesh_bounds_.center() - 0.5 * dims.cast<double>() * cell;
   };
@@ -413,14 +414,17 @@ void MeshDistanceField::gather(const Eigen::Vector3d& c, double half_side,
 
 MeshDistanceField::CellPlane MeshDistanceField::cellPlane(const std::vector<Near>& near,
                                                           const Eigen::Vector3d& c,
-                                                          double half_side, double eps,
-                                                          double cell) {
+                                                          double half_side, double eps) {
   // n_t for each candidate; none on the triangle itself (the centre lies on it, so d_t = 0 and
   // dist(p, t) >= 0 >= 0 + n_t.(p - c) - |n_t - n|_1 h holds with n_t = 0 for any n).
   // As in gather: a query on a cell face may be assigned to either neighbour.
   const double reach = half_side * (1.0 + 1e-9) + 1e-9;
   const auto normalOf = [&](const Near& e) -> Eigen::Vector3d {
     return e.distance > eps ? Eigen::Vector3d((c - e.point) / e.distance) : Eigen::Vector3d::Zero();
+  };
+  // The normal as the query reads it back from 16 bits.
+  const auto quantized = [](const Eigen::Vector3d& n) -> Eigen::Vector3d {
+    return (n * kNormalScale).array().round() / kNormalScale;
   };
   const auto offsetFor = [&](const Eigen::Vector3d& n) {
     double a = std::numeric_limits<double>::infinity();
@@ -436,7 +440,7 @@ MeshDistanceField::CellPlane MeshDistanceField::cellPlane(const std::vector<Near
   Eigen::Vector3d best_n = Eigen::Vector3d::Zero();
   double best_a = offsetFor(best_n);
   for (std::size_t i = 0; i < near.size() && i < kTried; ++i) {
-    const Eigen::Vector3d n = normalOf(near[i]).cast<float>().cast<double>();
+    const Eigen::Vector3d n = quantized(normalOf(near[i]));
     const double a = offsetFor(n);
     if (a > best_a) {
       best_a = a;
@@ -448,12 +452,12 @@ MeshDistanceField::CellPlane MeshDistanceField::cellPlane(const std::vector<Near
   float a = static_cast<float>(best_a);
   if (static_cast<double>(a) > best_a)
     a = std::nextafter(a, -std::numeric_limits<float>::infinity());
-  // Scaled by the cell edge: the query applies it to the offset in cell units. The product is
-  // rounded, so the applied normal differs from best_n by a relative 6e-8, covered by the slack
-  // as |n.(p - c)| <= 2 h there.
-  CellPlane plane{{static_cast<float>(best_n.x() * cell), static_cast<float>(best_n.y() * cell),
-                   static_cast<float>(best_n.z() * cell)},
-                  a};
+  // The query scales n by the cell edge and applies it to the offset in cell units; a is exact
+  // for the quantized normal, and the slack covers the rounding of that product.
+  CellPlane plane{};
+  for (int k = 0; k < 3; ++k)
+    plane.n[k] = static_cast<std::int16_t>(std::lround(best_n[k] * kNormalScale));
+  plane.a = a;
   return plane;
 }
 
@@ -537,7 +541,7 @@ void MeshDistanceField::fillGrid(Grid& grid, const Grid* inner, bool refine, boo
             }
             if (planes)
               grid.planes[Grid::brickIndex(x, y, z, grid.bricks)] =
-                  cellPlane(near, c, half_side, eps, grid.cell);
+                  cellPlane(near, c, half_side, eps);
             result.cells.push_back(cell);
             counts[cell] = static_cast<std::uint32_t>(near.size());
           }
@@ -580,8 +584,10 @@ void MeshDistanceField::fillGrid(Grid& grid, const Grid* inner, bool refine, boo
                  static_cast<std::size_t>(grid.dims.y()) * static_cast<std::size_t>(z));
         if (grid.offsets[cell + 1] == grid.offsets[cell]) continue;
         const double d = static_cast<double>(grid.candidates[grid.offsets[cell]].lower_bound);
-        grid.centre_distance[Grid::brickIndex(x, y, z, grid.bricks)] =
+        const std::size_t at = Grid::brickIndex(x, y, z, grid.bricks);
+        grid.centre_distance[at] =
             static_cast<std::uint16_t>(std::min(65535.0, std::floor(d * Grid::kDistanceScale)));
+        if (!grid.planes.empty()) grid.planes[at].centre = grid.centre_distance[at];
       }
 }
 

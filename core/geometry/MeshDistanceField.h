@@ -122,10 +122,14 @@ class MeshDistanceField {
   // dist(p) >= a + n.(p - c) with a = min_t (d_t - |n_t - n|_1 h). Near a smooth surface the
   // n_t nearly agree and the bound is within a small fraction of a cell of the true distance,
   // where the centre bound loses up to the half diagonal. n is stored scaled by the cell edge
-  // and applied to the offset in cell units, (p - origin) / cell - (index + 0.5).
+  // and applied to the offset in cell units, (p - origin) / cell - (index + 0.5). The cell's
+  // centre distance is repeated here: the bound reads both, and one cache line per query
+  // instead of two is what a tree walk near the surface waits for.
   struct CellPlane {
-    float n[3];
+    std::int16_t n[3];     // n * kNormalScale
+    std::uint16_t centre;  // as centre_distance
     float a;
+    std::uint32_t unused;
   };
   struct Grid {
     Eigen::Vector3d origin = Eigen::Vector3d::Zero();
@@ -142,6 +146,7 @@ class MeshDistanceField {
     std::vector<CellPlane> planes;  // same layout as centre_distance; fine and middle grids
     Eigen::Vector3i bricks = Eigen::Vector3i::Zero();
     double inv_cell = 0;
+    double plane_scale = 0;  // cell / kNormalScale: CellPlane::n back to a normal times the cell
 
     static constexpr double kDistanceScale = 64.0;
     static std::size_t brickIndex(int ix, int iy, int iz, const Eigen::Vector3i& bricks) {
@@ -187,11 +192,12 @@ class MeshDistanceField {
       const Eigen::Vector3d u = f - (i.cast<double>().array() + 0.5).matrix();
       const std::size_t at = brickIndex(i.x(), i.y(), i.z(), bricks);
       const CellPlane& plane = planes[at];
-      const double d = static_cast<double>(plane.a) + static_cast<double>(plane.n[0]) * u.x() +
-                       static_cast<double>(plane.n[1]) * u.y() +
-                       static_cast<double>(plane.n[2]) * u.z();
+      const double d =
+          static_cast<double>(plane.a) + plane_scale * (static_cast<double>(plane.n[0]) * u.x() +
+                                                        static_cast<double>(plane.n[1]) * u.y() +
+                                                        static_cast<double>(plane.n[2]) * u.z());
       const double centre =
-          static_cast<double>(centre_distance[at]) * (1.0 / kDistanceScale) - u.norm() * cell;
+          static_cast<double>(plane.centre) * (1.0 / kDistanceScale) - u.norm() * cell;
       const double best = d > centre ? d : centre;
       bound = best > 0.0 ? best : 0.0;
       return true;
@@ -221,7 +227,7 @@ class MeshDistanceField {
               bool refine, int& seed, std::vector<Near>& near) const;
   // The plane bound of the cell centred at c, from its complete candidate list `near`.
   static CellPlane cellPlane(const std::vector<Near>& near, const Eigen::Vector3d& c,
-                             double half_side, double eps, double cell);
+                             double half_side, double eps);
   double triangleDistance2(int t, const Eigen::Vector3d& p, Eigen::Vector3d& q) const;
   // Exact nearest triangle through the tree; best2/best_triangle carry an initial bound.
   void bvhNearest(const Eigen::Vector3d& p, double& best2, int& best_triangle) const;

@@ -81,20 +81,23 @@ TriangleBins::TriangleBins(const TriangleMesh& mesh, double cell_mm) {
   for (std::size_t t = 0; t < mesh.triangleCount(); ++t)
     forCells(t, [&](std::size_t c) { ++counts[c + 1]; });
   cells_.assign(cells, Cell{});
+  // Per cell, where its triangles start and how many it has before the slabs sort them.
+  std::vector<std::uint32_t> first(cells), count(cells, 0);
   std::uint32_t total = 0;
   for (std::size_t c = 0; c < cells; ++c) {
-    cells_[c].first = total;
+    first[c] = total;
     total += counts[c + 1];
   }
   triangles_.resize(total);
   for (std::size_t t = 0; t < mesh.triangleCount(); ++t)
     forCells(t, [&](std::size_t c) {
-      triangles_[cells_[c].first + cells_[c].count++] = static_cast<std::uint32_t>(t);
+      triangles_[first[c] + count[c]++] = static_cast<std::uint32_t>(t);
     });
-  buildSlabs();
+  buildSlabs(first, count);
 }
 
-void TriangleBins::buildSlabs() {
+void TriangleBins::buildSlabs(const std::vector<std::uint32_t>& first_of,
+                              const std::vector<std::uint32_t>& count_of) {
   std::vector<std::uint32_t> kept;
   kept.reserve(triangles_.size());
   struct Piece {
@@ -127,16 +130,36 @@ void TriangleBins::buildSlabs() {
     slab.h = 0.5 * (hi - lo) + kSlabSlackMm + 1e-15 * std::max(std::abs(lo), std::abs(hi));
   };
 
+  // The same fit for the float normal and offset a cell stores, with h rounded up.
+  const auto floatSlab = [&fitSlab](const Eigen::Vector3d& n, const std::vector<Piece>& all,
+                                    const std::vector<int>& members) {
+    Slab fitted;
+    fitSlab(fitted, n.cast<float>().cast<double>(), all, members);
+    CellSlab slab;
+    for (int k = 0; k < 3; ++k) slab.n[k] = static_cast<float>(fitted.n[k]);
+    slab.o = static_cast<float>(fitted.o);
+    double h = 0;
+    for (const int m : members) {
+      const Piece& p = all[static_cast<std::size_t>(m)];
+      for (int i = 0; i < p.poly.n; ++i) h = std::max(h, std::abs(slab.side(p.poly.v[i])));
+    }
+    h += kSlabSlackMm + 1e-15 * std::abs(fitted.o) + 1e-15 * h;
+    slab.h = static_cast<float>(h);
+    if (static_cast<double>(slab.h) < h) slab.h = std::nextafter(slab.h, INFINITY);
+    return slab;
+  };
+
   for (int z = 0; z < dims_.z(); ++z)
     for (int y = 0; y < dims_.y(); ++y)
       for (int x = 0; x < dims_.x(); ++x) {
-        Cell& cell = cells_[index(x, y, z)];
+        const std::size_t at = index(x, y, z);
+        Cell& cell = cells_[at];
         const Eigen::Vector3d lo =
             origin_ + Eigen::Vector3d(x, y, z) * cell_ - Eigen::Vector3d::Constant(kClipMarginMm);
         const Eigen::Vector3d hi = origin_ + Eigen::Vector3d(x + 1, y + 1, z + 1) * cell_ +
                                    Eigen::Vector3d::Constant(kClipMarginMm);
         pieces.clear();
-        for (std::uint32_t i = cell.first; i < cell.first + cell.count; ++i) {
+        for (std::uint32_t i = first_of[at]; i < first_of[at] + count_of[at]; ++i) {
           Piece p;
           p.triangle = triangles_[i];
           for (int k = 0; k < 3; ++k) p.poly.v[k] = corner(static_cast<int>(p.triangle), k);
@@ -155,7 +178,7 @@ void TriangleBins::buildSlabs() {
           pieces.push_back(p);
         }
         const auto first = static_cast<std::uint32_t>(kept.size());
-        cell = Cell{Slab{}, first, 0, static_cast<std::uint32_t>(groups_.size()), 0};
+        cell = Cell{CellSlab{}, 0, static_cast<std::uint32_t>(groups_.size()), 0};
         if (pieces.empty()) continue;
 
         // Whole-cell slab: the area-weighted mean normal, or the largest piece's when sheets
@@ -172,7 +195,7 @@ void TriangleBins::buildSlabs() {
         for (std::size_t i = 0; i < pieces.size(); ++i) all[i] = static_cast<int>(i);
         const Eigen::Vector3d n =
             sum.norm() > 0.5 * area ? Eigen::Vector3d(sum.normalized()) : largest->normal;
-        if (n.squaredNorm() > 0.5) fitSlab(cell.slab, n, pieces, all);
+        if (n.squaredNorm() > 0.5) cell.slab = floatSlab(n, pieces, all);
 
         building.clear();
         for (std::size_t i = 0; i < pieces.size(); ++i) {

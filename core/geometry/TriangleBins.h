@@ -34,7 +34,9 @@ class TriangleBins {
       for (int y = a.y(); y <= b.y(); ++y)
         for (int x = a.x(); x <= b.x(); ++x) {
           const Cell& cell = cells_[index(x, y, z)];
-          for (std::uint32_t i = cell.first; i < cell.first + cell.count; ++i)
+          if (cell.count == 0) continue;
+          const std::uint32_t first = groups_[cell.first_group].first;
+          for (std::uint32_t i = first; i < first + cell.count; ++i)
             if (!visit(static_cast<int>(triangles_[i]))) return false;
         }
     return true;
@@ -87,8 +89,8 @@ class TriangleBins {
           const Cell& cell = cells_[index(x, y, z)];
           if (cell.count == 0) continue;
           if (cell.slab.h < 0) return false;
-          const double r = (edges.transpose() * cell.slab.n).cwiseAbs().sum();
-          if (!(std::abs(cell.slab.side(c)) > cell.slab.h + r)) return false;
+          const double r = (edges.transpose() * cell.slab.normal()).cwiseAbs().sum();
+          if (!(std::abs(cell.slab.side(c)) > static_cast<double>(cell.slab.h) + r)) return false;
         }
     return true;
   }
@@ -121,9 +123,33 @@ class TriangleBins {
     Slab slab;
     std::uint32_t first = 0, count = 0;  // into triangles_
   };
+  // A cell's slab in float, so that a cell takes half a cache line: the tree walk near the
+  // surface reads up to 27 cells per node and waits for each line. Its h is refitted to the
+  // float normal and offset at build, so it bounds the cell's pieces exactly as read back.
+  struct CellSlab {
+    float n[3] = {0, 0, 0};
+    float o = 0;
+    float h = -1;  // negative: no usable slab
+    Eigen::Vector3d normal() const {
+      return Eigen::Vector3d(static_cast<double>(n[0]), static_cast<double>(n[1]),
+                             static_cast<double>(n[2]));
+    }
+    double side(const Eigen::Vector3d& p) const {
+      return static_cast<double>(n[0]) * p.x() + static_cast<double>(n[1]) * p.y() +
+             static_cast<double>(n[2]) * p.z() - static_cast<double>(o);
+    }
+    bool separates(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
+                   const Eigen::Vector3d& p2) const {
+      if (h < 0) return false;
+      const double hd = static_cast<double>(h);
+      const double s0 = side(p0), s1 = side(p1), s2 = side(p2);
+      return (s0 > hd && s1 > hd && s2 > hd) || (s0 < -hd && s1 < -hd && s2 < -hd);
+    }
+  };
+  // The cell's triangles are those of its groups, stored one group after the other.
   struct Cell {
-    Slab slab;
-    std::uint32_t first = 0, count = 0;         // into triangles_
+    CellSlab slab;
+    std::uint32_t count = 0;                    // triangles, from groups_[first_group].first
     std::uint32_t first_group = 0, groups = 0;  // into groups_
   };
 
@@ -154,7 +180,8 @@ class TriangleBins {
                (static_cast<std::size_t>(y) +
                 static_cast<std::size_t>(dims_.y()) * static_cast<std::size_t>(z));
   }
-  void buildSlabs();
+  void buildSlabs(const std::vector<std::uint32_t>& first_of,
+                  const std::vector<std::uint32_t>& count_of);
 
   Eigen::Vector3d origin_;
   double cell_;

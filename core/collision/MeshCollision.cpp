@@ -40,16 +40,6 @@ namespace {
 
 using Vec3 = Eigen::Vector3d;
 
-// Below this sine of the smallest angle a triangle counts as a segment: its computed normal is
-// then mostly rounding noise, so the in-plane axes built from it cannot be trusted.
-constexpr double kDegenerateSine = 1e-10;
-
-bool isDegenerate(const Vec3& a, const Vec3& b, const Vec3& c) {
-  const Vec3 ab = b - a, ac = c - a;
-  const double scale = std::max({ab.squaredNorm(), ac.squaredNorm(), (c - b).squaredNorm()});
-  return ab.cross(ac).squaredNorm() <= kDegenerateSine * kDegenerateSine * scale * scale;
-}
-
 // True when `axis` separates the two triangles. Touching projections do not separate.
 bool separates(const Vec3& axis, const Vec3 (&p)[3], const Vec3 (&q)[3]) {
   const double p0 = axis.dot(p[0]), p1 = axis.dot(p[1]), p2 = axis.dot(p[2]);
@@ -181,7 +171,7 @@ CollisionMesh::CollisionMesh(const TriangleMesh& mesh) {
     triangles.emplace_back(static_cast<std::size_t>(k[0]), static_cast<std::size_t>(k[1]),
                            static_cast<std::size_t>(k[2]));
     impl->degenerate.push_back(
-        isDegenerate(mesh.corner(t, 0), mesh.corner(t, 1), mesh.corner(t, 2)));
+        isNearlyDegenerate(mesh.corner(t, 0), mesh.corner(t, 1), mesh.corner(t, 2)));
   }
   if (impl->bvh.beginModel(static_cast<int>(triangles.size()),
                            static_cast<int>(mesh.vertices.size())) != fcl::BVH_OK ||
@@ -262,9 +252,16 @@ double meshDistance(const CollisionMesh& a, const Eigen::Isometry3d& X_WA, const
 bool trianglesIntersect(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
                         const Eigen::Vector3d& p2, const Eigen::Vector3d& q0,
                         const Eigen::Vector3d& q1, const Eigen::Vector3d& q2) {
+  return trianglesIntersect(p0, p1, p2, isNearlyDegenerate(p0, p1, p2), q0, q1, q2,
+                            isNearlyDegenerate(q0, q1, q2));
+}
+
+bool trianglesIntersect(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
+                        const Eigen::Vector3d& p2, bool p_degenerate, const Eigen::Vector3d& q0,
+                        const Eigen::Vector3d& q1, const Eigen::Vector3d& q2, bool q_degenerate) {
   const Vec3 p[3] = {Vec3::Zero(), p1 - p0, p2 - p0};
   const Vec3 q[3] = {q0 - p0, q1 - p0, q2 - p0};
-  return trianglesTouch(p, isDegenerate(p0, p1, p2), q, isDegenerate(q0, q1, q2));
+  return trianglesTouch(p, p_degenerate, q, q_degenerate);
 }
 
 }  // namespace evograsp

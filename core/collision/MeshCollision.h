@@ -102,5 +102,9 @@ double meshDistance(const CollisionMesh& a, const Eigen::Isometry3d& X_WA, const
 bool trianglesIntersect(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
                         const Eigen::Vector3d& p2, const Eigen::Vector3d& q0,
                         const Eigen::Vector3d& q1, const Eigen::Vector3d& q2);
+// The same with each triangle's isNearlyDegenerate flag given, as meshes precompute it.
+bool trianglesIntersect(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
+                        const Eigen::Vector3d& p2, bool p_degenerate, const Eigen::Vector3d& q0,
+                        const Eigen::Vector3d& q1, const Eigen::Vector3d& q2, bool q_degenerate);
 
 }  // namespace evograsp

@@ -35,6 +35,9 @@ SurfaceSphereTree::SurfaceSphereTree(const TriangleMesh& mesh, double max_edge_m
     centroids[t] = (corners_[3 * t] + corners_[3 * t + 1] + corners_[3 * t + 2]) / 3.0;
   nodes_.reserve(2 * n);
   build(0, static_cast<int>(n), centroids);
+  degenerate_.resize(n);
+  for (std::size_t t = 0; t < n; ++t)
+    degenerate_[t] = isNearlyDegenerate(corners_[3 * t], corners_[3 * t + 1], corners_[3 * t + 2]);
 }
 
 // Sorts triangles [begin, end) in place (corners_ and centroids together) and returns the node.
@@ -166,12 +169,13 @@ bool SurfaceSphereTree::touches(const Eigen::Isometry3d& X_OM, const MeshDistanc
           scratch.epoch = 1;
         }
         const std::uint32_t epoch = scratch.epoch;
+        const bool degenerate = degenerate_[static_cast<std::size_t>(t)] != 0;
         const bool clear = bins.forEachTouchable(p0, p1, p2, kSlackMm, [&](int o) {
           std::uint32_t& stamp = scratch.tested[static_cast<std::size_t>(o)];
           if (stamp == epoch) return true;
           stamp = epoch;
-          return !trianglesIntersect(p0, p1, p2, bins.corner(o, 0), bins.corner(o, 1),
-                                     bins.corner(o, 2));
+          return !trianglesIntersect(p0, p1, p2, degenerate, bins.corner(o, 0), bins.corner(o, 1),
+                                     bins.corner(o, 2), bins.degenerate(o));
         });
         if (!clear) return true;
       }

@@ -97,6 +97,7 @@ class SurfaceSphereTree {
   int build(int begin, int end, std::vector<Eigen::Vector3d>& centroids);
 
   std::vector<Eigen::Vector3d> corners_;  // 3 per triangle, in tree order
+  std::vector<char> degenerate_;          // isNearlyDegenerate per triangle, in tree order
   std::vector<Node> nodes_;
 };
 

@@ -94,6 +94,9 @@ TriangleBins::TriangleBins(const TriangleMesh& mesh, double cell_mm) {
       triangles_[first[c] + count[c]++] = static_cast<std::uint32_t>(t);
     });
   buildSlabs(first, count);
+  degenerate_.resize(mesh.triangleCount());
+  for (std::size_t t = 0; t < mesh.triangleCount(); ++t)
+    degenerate_[t] = isNearlyDegenerate(corners_[3 * t], corners_[3 * t + 1], corners_[3 * t + 2]);
 }
 
 void TriangleBins::buildSlabs(const std::vector<std::uint32_t>& first_of,
@@ -252,7 +255,7 @@ bool TriangleBins::emptyAround(const Eigen::Vector3d& lo, const Eigen::Vector3d&
 std::size_t TriangleBins::memoryBytes() const {
   return cells_.capacity() * sizeof(Cell) + groups_.capacity() * sizeof(Group) +
          triangles_.capacity() * sizeof(std::uint32_t) +
-         corners_.capacity() * sizeof(Eigen::Vector3d);
+         corners_.capacity() * sizeof(Eigen::Vector3d) + degenerate_.capacity();
 }
 
 }  // namespace evograsp

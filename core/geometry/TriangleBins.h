@@ -101,6 +101,10 @@ class TriangleBins {
   const Eigen::Vector3d& corner(int triangle, int k) const {
     return corners_[3 * static_cast<std::size_t>(triangle) + static_cast<std::size_t>(k)];
   }
+  // isNearlyDegenerate of the triangle, for the exact tests.
+  bool degenerate(int triangle) const {
+    return degenerate_[static_cast<std::size_t>(triangle)] != 0;
+  }
   std::size_t triangleCount() const { return corners_.size() / 3; }
   std::size_t memoryBytes() const;
   double cellMm() const { return cell_; }
@@ -191,6 +195,7 @@ class TriangleBins {
   std::vector<Group> groups_;
   std::vector<std::uint32_t> triangles_;
   std::vector<Eigen::Vector3d> corners_;
+  std::vector<char> degenerate_;  // per triangle
 };
 
 }  // namespace evograsp

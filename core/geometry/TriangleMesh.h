@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <vector>
 
 namespace evograsp {
@@ -25,13 +26,27 @@ struct Aabb {
   Eigen::Vector3d max = Eigen::Vector3d::Constant(-std::numeric_limits<double>::infinity());
 
   bool valid() const { return (min.array() <= max.array()).all(); }
-  Eigen::Vector3d size() const { return valid() ? Eigen::Vector3d(max - min) : Eigen::Vector3d::Zero(); }
+  Eigen::Vector3d size() const {
+    return valid() ? Eigen::Vector3d(max - min) : Eigen::Vector3d::Zero();
+  }
   Eigen::Vector3d center() const { return 0.5 * (min + max); }
   void extend(const Eigen::Vector3d& p) {
     min = min.cwiseMin(p);
     max = max.cwiseMax(p);
   }
 };
+
+// Below this sine of its smallest angle a triangle counts as a segment: its computed normal is
+// then mostly rounding noise, so separating axes built from it cannot be trusted. Exact
+// triangle tests treat such triangles apart; meshes keep the flag per triangle, computed in
+// their own frame, so that a test does not recompute it for every pair it meets.
+inline bool isNearlyDegenerate(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                               const Eigen::Vector3d& c) {
+  constexpr double kDegenerateSine = 1e-10;
+  const Eigen::Vector3d ab = b - a, ac = c - a;
+  const double scale = std::max({ab.squaredNorm(), ac.squaredNorm(), (c - b).squaredNorm()});
+  return ab.cross(ac).squaredNorm() <= kDegenerateSine * kDegenerateSine * scale * scale;
+}
 
 // Axis-aligned bounds of the vertices actually used by triangles.
 Aabb boundingBox(const TriangleMesh& mesh);

@@ -119,6 +119,36 @@ bool trianglesTouch(const Vec3 (&p)[3], bool p_degenerate, const Vec3 (&q)[3], b
   return true;
 }
 
+// True when the closed triangles p and q (coordinates relative to p[0], as for trianglesTouch)
+// come within `distance` of each other. Disjoint triangles are closest at a corner of one and
+// the other's face, or at an edge of each, so those fifteen distances settle the rest exactly.
+bool trianglesWithin(const Vec3 (&p)[3], bool p_degenerate, const Vec3 (&q)[3], bool q_degenerate,
+                     double distance) {
+  // Cheap rejections first: the whole of one triangle beyond `distance` from the other's plane.
+  const auto beyondPlane = [distance](const Vec3(&t)[3], const Vec3(&u)[3]) {
+    const Vec3 n = (t[1] - t[0]).cross(t[2] - t[0]);
+    const double length = n.norm();
+    if (!(length > 0)) return false;
+    const double h = distance * length;
+    const double s0 = n.dot(u[0] - t[0]), s1 = n.dot(u[1] - t[0]), s2 = n.dot(u[2] - t[0]);
+    return (s0 > h && s1 > h && s2 > h) || (s0 < -h && s1 < -h && s2 < -h);
+  };
+  if (!p_degenerate && beyondPlane(p, q)) return false;
+  if (!q_degenerate && beyondPlane(q, p)) return false;
+  if (trianglesTouch(p, p_degenerate, q, q_degenerate)) return true;
+  const double limit = distance * distance;
+  for (int i = 0; i < 3; ++i) {
+    if ((closestPointOnTriangle(p[i], q[0], q[1], q[2]) - p[i]).squaredNorm() <= limit) return true;
+    if ((closestPointOnTriangle(q[i], p[0], p[1], p[2]) - q[i]).squaredNorm() <= limit) return true;
+  }
+  Vec3 c1, c2;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      if (closestPointsOnSegments(p[i], p[(i + 1) % 3], q[j], q[(j + 1) % 3], c1, c2) <= limit)
+        return true;
+  return false;
+}
+
 fcl::Transform3d toFcl(const Eigen::Isometry3d& X) {
   fcl::Transform3d t;
   t.linear() = X.linear();
@@ -153,6 +183,61 @@ bool treesTouch(const CollisionMesh::Impl& a, const CollisionMesh::Impl& b,
       if (trianglesTouch(p, a.degenerate[static_cast<std::size_t>(ta)], q,
                          b.degenerate[static_cast<std::size_t>(tb)]))
         return true;
+      continue;
+    }
+    if (leaf_b || (!leaf_a && a.node_size[static_cast<std::size_t>(ia)] >
+                                  b.node_size[static_cast<std::size_t>(ib)])) {
+      stack.emplace_back(na.leftChild(), ib);
+      stack.emplace_back(na.rightChild(), ib);
+    } else {
+      stack.emplace_back(ia, nb.leftChild());
+      stack.emplace_back(ia, nb.rightChild());
+    }
+  }
+  return false;
+}
+
+// Triangle ta of a against triangle tb of b placed by R, T in a's frame.
+bool trianglePairWithin(const CollisionMesh::Impl& a, const CollisionMesh::Impl& b,
+                        const Eigen::Matrix3d& R, const Vec3& T, int ta, int tb, double distance) {
+  const fcl::Triangle& ka = a.bvh.tri_indices[ta];
+  const fcl::Triangle& kb = b.bvh.tri_indices[tb];
+  const auto& va = a.bvh.vertices;
+  const auto& vb = b.bvh.vertices;
+  const Vec3 origin = va[ka[0]];
+  const Vec3 p[3] = {Vec3::Zero(), va[ka[1]] - origin, va[ka[2]] - origin};
+  const Vec3 shift = T - origin;
+  const Vec3 q[3] = {R * vb[kb[0]] + shift, R * vb[kb[1]] + shift, R * vb[kb[2]] + shift};
+  return trianglesWithin(p, a.degenerate[static_cast<std::size_t>(ta)], q,
+                         b.degenerate[static_cast<std::size_t>(tb)], distance);
+}
+
+// The walk of treesTouch with swept-sphere distances instead of box overlap: a volume pair
+// farther apart than `distance` holds no triangle pair within it. Each pair's distance is taken
+// when it is split off its parent, so that the nearer child pair is visited first: a "within"
+// answer (the common one) then comes after a few descents. Every pair is tested once either way.
+bool treesWithin(const CollisionMesh::Impl& a, const CollisionMesh::Impl& b,
+                 const Eigen::Matrix3d& R, const Vec3& T, double distance,
+                 std::vector<std::pair<int, int>>& stack, TrianglePair* witness) {
+  if (witness && witness->a >= 0 && witness->a < a.bvh.num_tris && witness->b >= 0 &&
+      witness->b < b.bvh.num_tris &&
+      trianglePairWithin(a, b, R, T, witness->a, witness->b, distance))
+    return true;
+  stack.clear();
+  stack.emplace_back(0, 0);
+  while (!stack.empty()) {
+    const auto [ia, ib] = stack.back();
+    stack.pop_back();
+    const fcl::BVNode<fcl::OBBRSSd>& na = a.bvh.getBV(ia);
+    const fcl::BVNode<fcl::OBBRSSd>& nb = b.bvh.getBV(ib);
+    if (fcl::distance(R, T, na.bv, nb.bv) > distance) continue;
+    const bool leaf_a = na.isLeaf(), leaf_b = nb.isLeaf();
+    if (leaf_a && leaf_b) {
+      const int ta = na.primitiveId(), tb = nb.primitiveId();
+      if (trianglePairWithin(a, b, R, T, ta, tb, distance)) {
+        if (witness) *witness = {ta, tb};
+        return true;
+      }
       continue;
     }
     if (leaf_b || (!leaf_a && a.node_size[static_cast<std::size_t>(ia)] >
@@ -238,6 +323,18 @@ bool meshesCollide(const CollisionMesh& a, const Eigen::Isometry3d& X_WA, const 
                    const Eigen::Isometry3d& X_WB) {
   CollisionScratch scratch;
   return meshesCollide(a, X_WA, b, X_WB, scratch);
+}
+
+bool meshesWithin(const CollisionMesh& a, const Eigen::Isometry3d& X_WA, const CollisionMesh& b,
+                  const Eigen::Isometry3d& X_WB, double distance_mm, CollisionScratch& scratch,
+                  TrianglePair* witness) {
+  const CollisionMesh::Impl& ia = implOf(a);
+  const CollisionMesh::Impl& ib = implOf(b);
+  const double reach = ia.bound.radius + ib.bound.radius + distance_mm;
+  if ((X_WA * ia.bound.center - X_WB * ib.bound.center).squaredNorm() > reach * reach) return false;
+  const Eigen::Matrix3d R = X_WA.linear().transpose() * X_WB.linear();
+  const Vec3 T = X_WA.linear().transpose() * (X_WB.translation() - X_WA.translation());
+  return treesWithin(ia, ib, R, T, distance_mm, implOf(scratch).stack, witness);
 }
 
 double meshDistance(const CollisionMesh& a, const Eigen::Isometry3d& X_WA, const CollisionMesh& b,

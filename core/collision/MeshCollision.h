@@ -87,6 +87,24 @@ bool meshesCollide(const CollisionMesh& a, const Eigen::Isometry3d& X_WA, const 
 bool meshesCollide(const CollisionMesh& a, const Eigen::Isometry3d& X_WA, const CollisionMesh& b,
                    const Eigen::Isometry3d& X_WB);
 
+// True unless the two triangle soups are proven more than `distance_mm` apart: false means every
+// point of `a` is farther than `distance_mm` from every point of `b`. Walks the same trees as
+// meshesCollide, pruning volume pairs whose swept-sphere distance exceeds `distance_mm`, and
+// compares exact triangle distances at the leaves; stops at the first pair that comes within the
+// distance. Much cheaper than meshDistance when only a threshold matters (proving that a pair
+// stays apart while the links move by a bounded amount). Rounding may only err towards true.
+//
+// `witness`, when given, is a triangle pair (indices into a's and b's triangles, -1 for none)
+// tried before the walk, and receives the pair that came within the distance on a true answer:
+// a caller asking about the same two meshes again and again in nearby poses mostly gets its
+// "within" answer from that one pair.
+struct TrianglePair {
+  int a = -1, b = -1;
+};
+bool meshesWithin(const CollisionMesh& a, const Eigen::Isometry3d& X_WA, const CollisionMesh& b,
+                  const Eigen::Isometry3d& X_WB, double distance_mm, CollisionScratch& scratch,
+                  TrianglePair* witness = nullptr);
+
 // Exact minimum distance between the two triangle soups, in mm. Never negative: it is 0 as soon
 // as the surfaces touch or cross (FCL computes no penetration depth between meshes; faces lying
 // on each other may come out as ~1e-16 instead of 0, so compare with a tolerance), and

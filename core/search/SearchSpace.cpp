@@ -137,6 +137,24 @@ void SearchSpace::dofValues(const double* state, Eigen::Ref<Eigen::VectorXd> dof
   dofs = dofs.cwiseMax(dof_min_).cwiseMin(dof_max_);
 }
 
+void SearchSpace::dofBounds(const double* amplitude_lo, const double* amplitude_hi,
+                            Eigen::Ref<Eigen::VectorXd> lo, Eigen::Ref<Eigen::VectorXd> hi) const {
+  for (Eigen::Index d = 0; d < dof_min_.size(); ++d) {
+    double low = 0.0, high = 0.0, magnitude = std::abs(basis_.origin[d]);
+    for (int k = 0; k < amplitudeCount(); ++k) {
+      const double e = basis_.scale[d] * basis_.vectors(k, d);
+      low += std::min(e * amplitude_lo[k], e * amplitude_hi[k]);
+      high += std::max(e * amplitude_lo[k], e * amplitude_hi[k]);
+      magnitude += std::abs(e) * std::max(std::abs(amplitude_lo[k]), std::abs(amplitude_hi[k]));
+    }
+    // dofValues sums in another order (and scales after the sum): its rounding differs from
+    // ours by a few ulps of the largest term, far below this pad.
+    const double pad = 1e-12 * (1.0 + magnitude);
+    lo[d] = std::clamp(basis_.origin[d] + low - pad, dof_min_[d], dof_max_[d]);
+    hi[d] = std::clamp(basis_.origin[d] + high + pad, dof_min_[d], dof_max_[d]);
+  }
+}
+
 void SearchSpace::stateFromPose(const Eigen::Isometry3d& X_OH, const Eigen::VectorXd& dofs,
                                 double* state_out) const {
   if (dofs.size() != dofCount())

@@ -67,6 +67,13 @@ class SearchSpace {
   // DOF values: origin + scale ⊙ (Eᵀ·a), each clamped to its limits. `dofs` has dofCount() entries.
   void dofValues(const double* state, Eigen::Ref<Eigen::VectorXd> dofs) const;
 
+  // The range of each DOF while the amplitudes range over the box [amplitude_lo, amplitude_hi]
+  // (amplitudeCount() entries each, lo <= hi): the linear map's interval, then clamped, which is
+  // exact because clamping is monotone. Widened by a few rounding errors so that dofValues of
+  // every amplitude vector in the box lies inside. `lo` and `hi` have dofCount() entries.
+  void dofBounds(const double* amplitude_lo, const double* amplitude_hi,
+                 Eigen::Ref<Eigen::VectorXd> lo, Eigen::Ref<Eigen::VectorXd> hi) const;
+
   // The inverse of handPose + dofValues, for display and for the CLI. α comes out in [0, π],
   // φ in [−π, π] and θ in [0, π]; the amplitudes are the least-squares projection of `dofs`, so
   // a posture outside the eigengrasp subspace (or one that was clamped) is only approximated.

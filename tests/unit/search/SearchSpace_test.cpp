@@ -231,6 +231,60 @@ TEST(SearchSpace, DofValuesClampToTheLimits) {
   for (int i = 1; i < 4; ++i) EXPECT_DOUBLE_EQ(dofs[i], finger);
 }
 
+// Every posture of an amplitude box lies within dofBounds, whose ends are reached (up to the
+// pad) at the box's corners: the range is the exact one, clamped where the limits bite.
+void checkDofBounds(const SearchSpace& space, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  const int b = space.amplitudeCount();
+  std::vector<double> state(static_cast<std::size_t>(space.size()), 0.0);
+  double* amplitudes = state.data() + SearchSpace::kFirstAmplitude;
+  Eigen::VectorXd lo(space.dofCount()), hi(space.dofCount()), dofs(space.dofCount());
+  int clamped = 0;
+  for (int box = 0; box < 300; ++box) {
+    std::vector<double> a_lo(static_cast<std::size_t>(b)), a_hi(static_cast<std::size_t>(b));
+    for (int k = 0; k < b; ++k) {
+      const VariableRange& r = space.range(SearchSpace::kFirstAmplitude + k);
+      std::uniform_real_distribution<double> u(r.min, r.max);
+      // Wide boxes, thin ones and single points.
+      const double x = u(rng), y = box % 3 == 0 ? x : box % 3 == 1 ? u(rng) : x + 1e-3;
+      a_lo[static_cast<std::size_t>(k)] = std::min(x, y);
+      a_hi[static_cast<std::size_t>(k)] = std::max(x, y);
+    }
+    space.dofBounds(a_lo.data(), a_hi.data(), lo, hi);
+    Eigen::VectorXd seen_lo = Eigen::VectorXd::Constant(space.dofCount(), HUGE_VAL);
+    Eigen::VectorXd seen_hi = Eigen::VectorXd::Constant(space.dofCount(), -HUGE_VAL);
+    const int corners = 1 << b;
+    for (int sample = 0; sample < corners + 50; ++sample) {
+      for (int k = 0; k < b; ++k) {
+        const auto i = static_cast<std::size_t>(k);
+        std::uniform_real_distribution<double> u(a_lo[i], a_hi[i]);
+        amplitudes[k] = sample < corners ? ((sample >> k) & 1 ? a_hi[i] : a_lo[i]) : u(rng);
+      }
+      space.dofValues(state.data(), dofs);
+      for (int d = 0; d < space.dofCount(); ++d) {
+        ASSERT_GE(dofs[d], lo[d]) << "box " << box << " DOF " << d;
+        ASSERT_LE(dofs[d], hi[d]) << "box " << box << " DOF " << d;
+      }
+      seen_lo = seen_lo.cwiseMin(dofs);
+      seen_hi = seen_hi.cwiseMax(dofs);
+    }
+    EXPECT_LE((seen_lo - lo).cwiseAbs().maxCoeff(), 1e-9) << "box " << box;
+    EXPECT_LE((seen_hi - hi).cwiseAbs().maxCoeff(), 1e-9) << "box " << box;
+    clamped += (lo.array() == space.dofMin().array() || hi.array() == space.dofMax().array()).any();
+  }
+  EXPECT_GT(clamped, 30);  // the limits bit often enough to be tested
+}
+
+TEST(SearchSpace, DofBoundsHoldEveryPostureOfAnAmplitudeBox) {
+  checkDofBounds(SearchSpace(Eigen::Isometry3d::Identity(), barrettBasis(), Eigen::Vector4d::Zero(),
+                             Eigen::Vector4d(kPi, 2.5133, 2.5133, 2.5133)),
+                 5);
+  checkDofBounds(
+      SearchSpace(humanApproachFrame(), humanBasis(), Eigen::VectorXd::Constant(20, -1.0),
+                  Eigen::VectorXd::Constant(20, 1.0)),
+      6);
+}
+
 #ifdef EVOGRASP_TEST_COUNT_MALLOC
 TEST(SearchSpace, HotPathDoesNotAllocate) {
   const SearchSpace space(humanApproachFrame(), humanBasis(), Eigen::VectorXd::Constant(20, -1.0),

@@ -143,6 +143,13 @@ bool HandCollisionModel::legal(const Eigen::Isometry3d& X_OH,
                                const std::vector<Eigen::Isometry3d>& X_HL,
                                const MeshDistanceField& field,
                                HandCollisionScratch& scratch) const {
+  return clearOfObject(X_OH, X_HL, field, scratch) && clearOfSelf(X_HL, scratch);
+}
+
+bool HandCollisionModel::clearOfObject(const Eigen::Isometry3d& X_OH,
+                                       const std::vector<Eigen::Isometry3d>& X_HL,
+                                       const MeshDistanceField& field,
+                                       HandCollisionScratch& scratch) const {
   // Object first: in a converged population most illegal states touch the object.
   // A scratch may have served another hand: its hints are used only when they fit this one.
   const int last_link = scratch.last_object_link;
@@ -156,12 +163,19 @@ bool HandCollisionModel::legal(const Eigen::Isometry3d& X_OH,
       return false;
     }
   }
+  return true;
+}
+
+bool HandCollisionModel::clearOfSelf(const std::vector<Eigen::Isometry3d>& X_HL,
+                                     HandCollisionScratch& scratch, std::uint64_t skip) const {
+  const auto skipped = [skip](std::size_t pair) { return pair < 64 && ((skip >> pair) & 1u); };
   const int last_pair = scratch.last_self_pair;
   if (last_pair >= 0 && static_cast<std::size_t>(last_pair) < pair_plans_.size() &&
+      !skipped(static_cast<std::size_t>(last_pair)) &&
       selfPairTouches(static_cast<std::size_t>(last_pair), X_HL, scratch))
     return false;
   for (std::size_t pair = 0; pair < pair_plans_.size(); ++pair) {
-    if (static_cast<int>(pair) == last_pair) continue;
+    if (static_cast<int>(pair) == last_pair || skipped(pair)) continue;
     if (selfPairTouches(pair, X_HL, scratch)) {
       scratch.last_self_pair = static_cast<int>(pair);
       return false;

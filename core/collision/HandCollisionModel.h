@@ -63,6 +63,15 @@ class HandCollisionModel {
   // object frame, X_HL the link poses in the hand frame. `field` is the object's distance field.
   bool legal(const Eigen::Isometry3d& X_OH, const std::vector<Eigen::Isometry3d>& X_HL,
              const MeshDistanceField& field, HandCollisionScratch& scratch) const;
+  // legal() in its two halves (legal() is clearOfObject && clearOfSelf), for callers with work
+  // in between: the evaluator looks up which self pairs it may skip only once the object test
+  // has passed.
+  bool clearOfObject(const Eigen::Isometry3d& X_OH, const std::vector<Eigen::Isometry3d>& X_HL,
+                     const MeshDistanceField& field, HandCollisionScratch& scratch) const;
+  // Self pairs p < 64 with bit p of `skip` set are not tested: the caller has proven them apart
+  // (SelfCollisionCells), so the answer is the full test's.
+  bool clearOfSelf(const std::vector<Eigen::Isometry3d>& X_HL, HandCollisionScratch& scratch,
+                   std::uint64_t skip = 0) const;
 
   // Same test, but visits every pair and says which collide.
   CollisionReport report(const Eigen::Isometry3d& X_OH, const std::vector<Eigen::Isometry3d>& X_HL,

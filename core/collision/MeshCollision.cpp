@@ -135,6 +135,20 @@ bool trianglesWithin(const Vec3 (&p)[3], bool p_degenerate, const Vec3 (&q)[3], 
   };
   if (!p_degenerate && beyondPlane(p, q)) return false;
   if (!q_degenerate && beyondPlane(q, p)) return false;
+  // Then the edge-edge axes of the separating-axis test, with the same margin: a gap wider than
+  // `distance` along any direction keeps the triangles that far apart.
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      const Vec3 axis = (p[(i + 1) % 3] - p[i]).cross(q[(j + 1) % 3] - q[j]);
+      const double length = axis.norm();
+      if (!(length > 0)) continue;
+      const double p0 = axis.dot(p[0]), p1 = axis.dot(p[1]), p2 = axis.dot(p[2]);
+      const double q0 = axis.dot(q[0]), q1 = axis.dot(q[1]), q2 = axis.dot(q[2]);
+      const double h = distance * length;
+      if (std::min({q0, q1, q2}) - std::max({p0, p1, p2}) > h ||
+          std::min({p0, p1, p2}) - std::max({q0, q1, q2}) > h)
+        return false;
+    }
   if (trianglesTouch(p, p_degenerate, q, q_degenerate)) return true;
   const double limit = distance * distance;
   for (int i = 0; i < 3; ++i) {
@@ -212,9 +226,22 @@ bool trianglePairWithin(const CollisionMesh::Impl& a, const CollisionMesh::Impl&
                          b.degenerate[static_cast<std::size_t>(tb)], distance);
 }
 
-// The walk of treesTouch with swept-sphere distances instead of box overlap: a volume pair
-// farther apart than `distance` holds no triangle pair within it. Each pair's distance is taken
-// when it is split off its parent, so that the nearer child pair is visited first: a "within"
+// True when every point of box b (placed by R, T in a's frame) is farther than `distance` from
+// box a. Box a grown by `distance` along each of its axes holds every point that near it, so
+// the separating-axis test against the grown box decides; FCL's test widens its projections a
+// little, which only errs towards "not apart". Several times cheaper than the swept-sphere
+// distance (no square roots, early exits) and, with the exact test at the leaves, the walk's
+// answers are the same.
+bool boxesApart(const fcl::OBB<double>& a, const fcl::OBB<double>& b, const Eigen::Matrix3d& R,
+                const Vec3& T, double distance) {
+  const Eigen::Matrix3d R_ab = a.axis.transpose() * (R * b.axis);
+  const Vec3 T_ab = a.axis.transpose() * (R * b.To + T - a.To);
+  return fcl::obbDisjoint(R_ab, T_ab, Vec3(a.extent + Vec3::Constant(distance)), b.extent);
+}
+
+// The walk of treesTouch with the grown boxes of boxesApart instead of plain overlap: a volume
+// pair farther apart than `distance` holds no triangle pair within it. Each pair's distance is
+// taken when it is split off its parent, so that the nearer child pair is visited first: a "within"
 // answer (the common one) then comes after a few descents. Every pair is tested once either way.
 bool treesWithin(const CollisionMesh::Impl& a, const CollisionMesh::Impl& b,
                  const Eigen::Matrix3d& R, const Vec3& T, double distance,
@@ -230,7 +257,7 @@ bool treesWithin(const CollisionMesh::Impl& a, const CollisionMesh::Impl& b,
     stack.pop_back();
     const fcl::BVNode<fcl::OBBRSSd>& na = a.bvh.getBV(ia);
     const fcl::BVNode<fcl::OBBRSSd>& nb = b.bvh.getBV(ib);
-    if (fcl::distance(R, T, na.bv, nb.bv) > distance) continue;
+    if (boxesApart(na.bv.obb, nb.bv.obb, R, T, distance)) continue;
     const bool leaf_a = na.isLeaf(), leaf_b = nb.isLeaf();
     if (leaf_a && leaf_b) {
       const int ta = na.primitiveId(), tb = nb.primitiveId();

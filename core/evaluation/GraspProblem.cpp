@@ -1,5 +1,7 @@
 #include "core/evaluation/GraspProblem.h"
 
+#include <algorithm>
+
 namespace evograsp {
 
 GraspProblem::GraspProblem(HandModel hand, ObjectModel object, GraspProblemOptions options)
@@ -10,6 +12,11 @@ GraspProblem::GraspProblem(HandModel hand, ObjectModel object, GraspProblemOptio
       collision_(std::make_unique<HandCollisionModel>(hand_, object_.mesh, options.collision)) {
   gap_bounds_.reserve(hand_.links.size());
   for (const Link& link : hand_.links) gap_bounds_.emplace_back(link.mesh);
+  const int max_amplitudes =
+      std::min(options.self_cells_max_amplitudes, SelfCollisionCells::kMaxAmplitudes);
+  if (space_.amplitudeCount() <= max_amplitudes && !collision_->selfPairs().empty())
+    self_cells_ =
+        std::make_unique<SelfCollisionCells>(hand_, space_, *collision_, options.self_cells);
 }
 
 }  // namespace evograsp

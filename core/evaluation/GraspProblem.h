@@ -7,6 +7,7 @@
 
 #include "core/collision/HandCollisionModel.h"
 #include "core/collision/LinkGapBound.h"
+#include "core/collision/SelfCollisionCells.h"
 #include "core/geometry/MeshDistanceField.h"
 #include "core/model/HandModel.h"
 #include "core/model/ObjectModel.h"
@@ -18,6 +19,10 @@ struct GraspProblemOptions {
   MeshDistanceFieldOptions distance_field;
   HandCollisionOptions collision;
   std::optional<SearchSpace> space;  // the hand's default space when absent
+  // Self-collision cells over the amplitude box are built for spaces with at most this many
+  // amplitudes (never more than SelfCollisionCells::kMaxAmplitudes); 0 turns them off.
+  int self_cells_max_amplitudes = SelfCollisionCells::kMaxAmplitudes;
+  SelfCollisionCellsOptions self_cells;
 };
 
 // Everything immutable about planning one hand on one object: the models, the search space and
@@ -26,6 +31,9 @@ struct GraspProblemOptions {
 class GraspProblem {
  public:
   GraspProblem(HandModel hand, ObjectModel object, GraspProblemOptions options = {});
+  // The self-collision cells refer to the hand and the space held here, so the problem stays put.
+  GraspProblem(const GraspProblem&) = delete;
+  GraspProblem& operator=(const GraspProblem&) = delete;
 
   const HandModel& hand() const { return hand_; }
   const ObjectModel& object() const { return object_; }
@@ -37,6 +45,9 @@ class GraspProblem {
   const LinkGapBound& linkGapBound(int link) const {
     return gap_bounds_[static_cast<std::size_t>(link)];
   }
+  // The self pairs proven apart per cell of the amplitude box, for postures made by the space
+  // (evaluateState); null when the space has too many amplitudes or the hand no self pairs.
+  const SelfCollisionCells* selfCollisionCells() const { return self_cells_.get(); }
 
  private:
   HandModel hand_;
@@ -45,6 +56,7 @@ class GraspProblem {
   std::unique_ptr<const MeshDistanceField> field_;
   std::unique_ptr<const HandCollisionModel> collision_;
   std::vector<LinkGapBound> gap_bounds_;
+  std::unique_ptr<const SelfCollisionCells> self_cells_;
 };
 
 }  // namespace evograsp

@@ -9,15 +9,24 @@
 namespace evograsp {
 
 EvaluationScratch::EvaluationScratch(const GraspProblem& problem)
-    : hand(problem.hand()), dofs(problem.hand().dofCount()) {}
+    : hand(problem.hand()), dofs(problem.hand().dofCount()), self_cells(problem.hand()) {}
 
 namespace {
+// `amplitudes` is null for postures that do not come from the space's amplitudes.
 Evaluation evaluatePlaced(const GraspProblem& problem, const Eigen::Isometry3d& X_OH,
-                          EvaluationScratch& scratch) {
+                          const double* amplitudes, EvaluationScratch& scratch) {
   forwardKinematics(problem.hand(), scratch.hand);
+  const HandCollisionModel& collision = problem.collision();
   Evaluation e;
-  e.legal = problem.collision().legal(X_OH, scratch.hand.X_HL, problem.distanceField(),
-                                      scratch.collision);
+  e.legal =
+      collision.clearOfObject(X_OH, scratch.hand.X_HL, problem.distanceField(), scratch.collision);
+  if (e.legal) {
+    // Looked up only now: most illegal states touch the object, and their cells need no filling.
+    const SelfCollisionCells* cells = problem.selfCollisionCells();
+    const std::uint64_t skip =
+        cells && amplitudes ? cells->clearPairs(amplitudes, scratch.self_cells) : 0;
+    e.legal = collision.clearOfSelf(scratch.hand.X_HL, scratch.collision, skip);
+  }
   e.energy = e.legal ? contactEnergy(problem.hand().virtual_contacts, X_OH, scratch.hand.X_HL,
                                      problem.distanceField())
                      : std::numeric_limits<double>::infinity();
@@ -31,7 +40,7 @@ Evaluation evaluateState(const GraspProblem& problem, const double* state,
   const Eigen::Isometry3d X_OH = space.handPose(state);
   space.dofValues(state, scratch.hand.dof_values);
   computeJointValues(problem.hand(), scratch.hand.dof_values, scratch.hand.joint_values);
-  return evaluatePlaced(problem, X_OH, scratch);
+  return evaluatePlaced(problem, X_OH, state + SearchSpace::kFirstAmplitude, scratch);
 }
 
 Evaluation evaluatePose(const GraspProblem& problem, const Eigen::Isometry3d& X_OH,
@@ -41,7 +50,7 @@ Evaluation evaluatePose(const GraspProblem& problem, const Eigen::Isometry3d& X_
                           " DOF values, got " + std::to_string(dofs.size()));
   scratch.hand.dof_values = dofs;
   computeJointValues(problem.hand(), scratch.hand.dof_values, scratch.hand.joint_values);
-  return evaluatePlaced(problem, X_OH, scratch);
+  return evaluatePlaced(problem, X_OH, nullptr, scratch);
 }
 
 void evaluateBatch(const GraspProblem& problem, const double* states, std::size_t count,

@@ -26,13 +26,16 @@ struct EvaluationScratch {
   HandState hand;
   Eigen::VectorXd dofs;
   HandCollisionScratch collision;
+  SelfCollisionCellsScratch self_cells;
 };
 
-// State (thesis chromosome) → hand pose and DOFs → legality → Q_pre.
+// State (thesis chromosome) → hand pose and DOFs → legality → Q_pre. Self pairs that the
+// problem's self-collision cells prove apart for the state's amplitudes are not tested.
 Evaluation evaluateState(const GraspProblem& problem, const double* state,
                          EvaluationScratch& scratch);
 
-// The same from a hand pose in the object frame and DOF values (used as given).
+// The same from a hand pose in the object frame and DOF values (used as given). Every self pair
+// is tested: the DOFs need not come from amplitudes.
 Evaluation evaluatePose(const GraspProblem& problem, const Eigen::Isometry3d& X_OH,
                         const Eigen::Ref<const Eigen::VectorXd>& dofs, EvaluationScratch& scratch);
 

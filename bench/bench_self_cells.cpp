@@ -1,0 +1,180 @@
+// The self-collision cells on their own: what filling them costs (per cell and per state, from
+// empty) and what a lookup costs once they are filled, with how many of the self pairs they let
+// legality skip. States are bench_energy's (20,000 uniform, 500 near the object), restricted to
+// those clear of the object, since only those look their cell up.
+//
+//   bench_self_cells [--benchmark_filter=Barrett]
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <bitset>
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <memory>
+
+#include "core/evaluation/PreGraspEvaluator.h"
+#include "core/evaluation/StateSampler.h"
+#include "core/io/HandLoader.h"
+#include "core/io/ObjectLoader.h"
+
+namespace fs = std::filesystem;
+using namespace evograsp;
+
+namespace {
+
+struct Workload {
+  std::unique_ptr<GraspProblem> problem;
+  std::vector<double> uniform_amplitudes, near_amplitudes;  // of states clear of the object
+  // Split on first use and filled by one pass over the states (uniform, then near), for lookups.
+  std::unique_ptr<SelfCollisionCells> filled;
+};
+
+std::vector<double> clearOfObject(const GraspProblem& problem, const std::vector<double>& states) {
+  const auto n = static_cast<std::size_t>(problem.space().size());
+  const auto b = static_cast<std::size_t>(problem.space().amplitudeCount());
+  EvaluationScratch scratch(problem);
+  std::vector<double> out;
+  for (std::size_t i = 0; i < states.size() / n; ++i) {
+    const double* state = states.data() + i * n;
+    problem.space().dofValues(state, scratch.hand.dof_values);
+    computeJointValues(problem.hand(), scratch.hand.dof_values, scratch.hand.joint_values);
+    forwardKinematics(problem.hand(), scratch.hand);
+    if (problem.collision().clearOfObject(problem.space().handPose(state), scratch.hand.X_HL,
+                                          problem.distanceField(), scratch.collision))
+      out.insert(out.end(), state + SearchSpace::kFirstAmplitude,
+                 state + SearchSpace::kFirstAmplitude + b);
+  }
+  return out;
+}
+
+Workload& workload(const std::string& name, const fs::path& hand, const fs::path& object,
+                   int amplitudes) {
+  static std::map<std::string, std::unique_ptr<Workload>> cache;
+  auto& slot = cache[name];
+  if (!slot) {
+    slot = std::make_unique<Workload>();
+    HandModel model = io::loadHand(hand);
+    GraspProblemOptions options;
+    if (amplitudes == 3) {  // spread, the two opposed fingers, the thumb
+      EigenGraspBasis basis = model.eigengrasps;
+      basis.vectors = Eigen::MatrixXd::Zero(3, 4);
+      basis.vectors(0, 0) = 1;
+      basis.vectors(1, 1) = basis.vectors(1, 2) = std::sqrt(0.5);
+      basis.vectors(2, 3) = 1;
+      basis.amplitude_min = Eigen::Vector3d::Constant(-4);
+      basis.amplitude_max = Eigen::Vector3d::Constant(4);
+      basis.eigenvalues = {0.5, 0.5, 0.5};
+      options.space = SearchSpace(model.X_HA, basis, model.dofMin(), model.dofMax());
+    }
+    slot->problem =
+        std::make_unique<GraspProblem>(std::move(model), io::loadObject(object), options);
+    slot->uniform_amplitudes =
+        clearOfObject(*slot->problem, sampleUniformStates(slot->problem->space(), 20000, 11));
+    slot->near_amplitudes = clearOfObject(*slot->problem, sampleNearStates(*slot->problem, 500, 7));
+    const GraspProblem& p = *slot->problem;
+    SelfCollisionCellsOptions split_at_once;
+    split_at_once.visits_before_split = 0;
+    slot->filled =
+        std::make_unique<SelfCollisionCells>(p.hand(), p.space(), p.collision(), split_at_once);
+    SelfCollisionCellsScratch scratch(p.hand());
+    const auto b = static_cast<std::size_t>(p.space().amplitudeCount());
+    for (const auto* states : {&slot->uniform_amplitudes, &slot->near_amplitudes})
+      for (std::size_t i = 0; i < states->size() / b; ++i)
+        slot->filled->clearPairs(states->data() + i * b, scratch);
+  }
+  return *slot;
+}
+
+const std::vector<double>& amplitudesOf(const Workload& w, bool near) {
+  return near ? w.near_amplitudes : w.uniform_amplitudes;
+}
+
+// Fresh cells each iteration, every state looked up once: the cost of filling from empty. The
+// cells split on first use, so this is the deepest (and costliest) the states can make them.
+void fill(benchmark::State& bench, const Workload& w, bool near) {
+  SelfCollisionCellsOptions options;
+  options.visits_before_split = 0;
+  const GraspProblem& p = *w.problem;
+  const std::vector<double>& amplitudes = amplitudesOf(w, near);
+  const auto b = static_cast<std::size_t>(p.space().amplitudeCount());
+  const std::size_t count = amplitudes.size() / b;
+  SelfCollisionCellsScratch scratch(p.hand());
+  std::size_t cells = 0, skipped = 0, bytes = 0;
+  double seconds = 0.0;
+  for (auto _ : bench) {
+    const auto start = std::chrono::steady_clock::now();
+    const SelfCollisionCells fresh(p.hand(), p.space(), p.collision(), options);
+    for (std::size_t i = 0; i < count; ++i)
+      skipped += std::bitset<64>(fresh.clearPairs(amplitudes.data() + i * b, scratch)).count();
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    cells += fresh.cellsUsed();
+    bytes = fresh.bytes();
+  }
+  const double iterations = static_cast<double>(bench.iterations());
+  bench.SetItemsProcessed(static_cast<int64_t>(bench.iterations() * count));
+  bench.counters["states"] = static_cast<double>(count);
+  bench.counters["cells"] = static_cast<double>(cells) / iterations;
+  bench.counters["us_per_cell"] =
+      1e6 * seconds / static_cast<double>(std::max<std::size_t>(1, cells));
+  bench.counters["self_pairs"] = static_cast<double>(p.collision().selfPairs().size());
+  bench.counters["skipped_per_state"] =
+      static_cast<double>(skipped) / (iterations * static_cast<double>(count));
+  bench.counters["MB"] = static_cast<double>(bytes) / 1e6;
+}
+
+// Lookups in filled cells: what a state costs once its cell exists.
+void lookup(benchmark::State& bench, const Workload& w, bool near) {
+  const GraspProblem& p = *w.problem;
+  const std::vector<double>& amplitudes = amplitudesOf(w, near);
+  const auto b = static_cast<std::size_t>(p.space().amplitudeCount());
+  const std::size_t count = amplitudes.size() / b;
+  SelfCollisionCellsScratch scratch(p.hand());
+  const SelfCollisionCells& cells = *w.filled;
+  std::size_t i = 0, skipped = 0;
+  for (auto _ : bench) {
+    const std::uint64_t clear = cells.clearPairs(amplitudes.data() + (i % count) * b, scratch);
+    skipped += std::bitset<64>(clear).count();
+    ++i;
+  }
+  bench.SetItemsProcessed(static_cast<int64_t>(i));
+  bench.counters["skipped_per_state"] = static_cast<double>(skipped) / static_cast<double>(i);
+  bench.counters["cells"] = static_cast<double>(cells.cellsUsed());
+}
+
+void registerAll() {
+  const fs::path shared = fs::path(EVOGRASP_BENCH_SHARED_DIR) / "graspit-models" / "models";
+  if (!fs::is_directory(shared)) {
+    std::cerr << "GraspIt! models not found beside the checkout; nothing to benchmark\n";
+    return;
+  }
+  const fs::path hand = shared / "robots/Barrett/Barrett.xml";
+  const fs::path object = shared / "objects/glass.xml";
+  for (int amplitudes : {2, 3}) {
+    const std::string name = "Barrett" + std::string(amplitudes == 3 ? "3EG" : "") + "/glass";
+    for (bool near : {false, true}) {
+      const std::string states = near ? "/near" : "/uniform";
+      benchmark::RegisterBenchmark(
+          ("SelfCells/" + name + states + "/fill").c_str(),
+          [=](benchmark::State& s) { fill(s, workload(name, hand, object, amplitudes), near); })
+          ->Unit(benchmark::kMillisecond)
+          ->UseRealTime();
+      benchmark::RegisterBenchmark(
+          ("SelfCells/" + name + states + "/lookup").c_str(),
+          [=](benchmark::State& s) { lookup(s, workload(name, hand, object, amplitudes), near); })
+          ->UseRealTime();
+    }
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  registerAll();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

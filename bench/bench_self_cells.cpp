@@ -1,9 +1,10 @@
-// The self-collision cells on their own: what filling them costs (per cell and per state, from
+// The self-collision cells: what evaluations and GA runs gain from them (versus_none, A/B runs
+// from fresh problems), and on their own what filling them costs (per cell, from
 // empty) and what a lookup costs once they are filled, with how many of the self pairs they let
-// legality skip. States are bench_energy's (20,000 uniform, 500 near the object), restricted to
-// those clear of the object, since only those look their cell up.
+// legality skip. States are bench_energy's (20,000 uniform, 500 near the object); fill and lookup
+// use those clear of the object, since only those look their cell up.
 //
-//   bench_self_cells [--benchmark_filter=Barrett]
+//   bench_self_cells [--benchmark_filter=versus_none]
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -18,6 +19,7 @@
 #include "core/evaluation/StateSampler.h"
 #include "core/io/HandLoader.h"
 #include "core/io/ObjectLoader.h"
+#include "core/planners/GeneticPlanner.h"
 
 namespace fs = std::filesystem;
 using namespace evograsp;
@@ -101,7 +103,7 @@ void fill(benchmark::State& bench, const Workload& w, bool near) {
   const auto b = static_cast<std::size_t>(p.space().amplitudeCount());
   const std::size_t count = amplitudes.size() / b;
   SelfCollisionCellsScratch scratch(p.hand());
-  std::size_t cells = 0, skipped = 0, bytes = 0;
+  std::size_t cells = 0, fills = 0, skipped = 0, bytes = 0;
   double seconds = 0.0;
   for (auto _ : bench) {
     const auto start = std::chrono::steady_clock::now();
@@ -110,14 +112,16 @@ void fill(benchmark::State& bench, const Workload& w, bool near) {
       skipped += std::bitset<64>(fresh.clearPairs(amplitudes.data() + i * b, scratch)).count();
     seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     cells += fresh.cellsUsed();
+    fills += fresh.fills();
     bytes = fresh.bytes();
   }
   const double iterations = static_cast<double>(bench.iterations());
   bench.SetItemsProcessed(static_cast<int64_t>(bench.iterations() * count));
   bench.counters["states"] = static_cast<double>(count);
   bench.counters["cells"] = static_cast<double>(cells) / iterations;
-  bench.counters["us_per_cell"] =
-      1e6 * seconds / static_cast<double>(std::max<std::size_t>(1, cells));
+  bench.counters["filled"] = static_cast<double>(fills) / iterations;
+  bench.counters["us_per_fill"] =
+      1e6 * seconds / static_cast<double>(std::max<std::size_t>(1, fills));
   bench.counters["self_pairs"] = static_cast<double>(p.collision().selfPairs().size());
   bench.counters["skipped_per_state"] =
       static_cast<double>(skipped) / (iterations * static_cast<double>(count));
@@ -143,6 +147,86 @@ void lookup(benchmark::State& bench, const Workload& w, bool near) {
   bench.counters["cells"] = static_cast<double>(cells.cellsUsed());
 }
 
+// evaluateState with and without cells, from fresh problems, in alternating blocks of the same
+// states so that the machine's drift hits both alike: the first pass (cells filling) and the
+// second. Reports totals per evaluation and the median ratio of the paired blocks.
+void versusNone(benchmark::State& bench, const fs::path& hand, const fs::path& object, bool near) {
+  GraspProblemOptions off;
+  off.self_cells_max_amplitudes = 0;
+  const GraspProblem without(io::loadHand(hand), io::loadObject(object), off);
+  const GraspProblem with(io::loadHand(hand), io::loadObject(object));
+  const std::vector<double> states =
+      near ? sampleNearStates(without, 500, 7) : sampleUniformStates(without.space(), 20000, 11);
+  const auto n = static_cast<std::size_t>(without.space().size());
+  const std::size_t count = states.size() / n, block = near ? 1000 : 5000;
+  const std::size_t per_pass = near ? 30000 : 150000;  // about one bench_energy run
+  EvaluationScratch scratch_without(without), scratch_with(with);
+  double sink = 0.0;
+  const auto time = [&](const GraspProblem& p, EvaluationScratch& s, std::size_t from) {
+    const auto start = std::chrono::steady_clock::now();
+    for (std::size_t i = from; i < from + block; ++i)
+      sink += evaluateState(p, states.data() + (i % count) * n, s).legal;
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  for (auto _ : bench) {
+    for (const char* pass : {"first", "second"}) {
+      std::vector<double> ratios;
+      double total_without = 0.0, total_with = 0.0;
+      for (std::size_t from = 0; from < per_pass; from += block) {
+        const double a = time(without, scratch_without, from);
+        const double b = time(with, scratch_with, from);
+        total_without += a;
+        total_with += b;
+        ratios.push_back(b / a);
+      }
+      std::nth_element(ratios.begin(), ratios.begin() + ratios.size() / 2, ratios.end());
+      const std::string prefix = pass;
+      bench.counters[prefix + "_us_without"] = 1e6 * total_without / per_pass;
+      bench.counters[prefix + "_us_with"] = 1e6 * total_with / per_pass;
+      bench.counters[prefix + "_median_ratio"] = ratios[ratios.size() / 2];
+    }
+  }
+  benchmark::DoNotOptimize(sink);
+}
+
+// GA runs (thesis defaults, 1,500 generations, one thread) with and without cells, from fresh
+// problems, alternating; the plans must be identical. Reports the median of the paired ratios.
+void gaVersusNone(benchmark::State& bench, const fs::path& hand, const fs::path& object) {
+  const auto plan = [&](bool cells, double& seconds) {
+    GraspProblemOptions options;
+    if (!cells) options.self_cells_max_amplitudes = 0;
+    const GraspProblem problem(io::loadHand(hand), io::loadObject(object), options);
+    ContactEnergyObjective objective(problem);
+    Termination termination;
+    termination.max_generations = 1500;
+    GeneticPlanner planner(problem.space(), objective, GeneticParameters{}, termination,
+                           problem.object().max_radius);
+    const auto start = std::chrono::steady_clock::now();
+    PlanResult result = planner.run(1);
+    seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return result;
+  };
+  for (auto _ : bench) {
+    std::vector<double> ratios;
+    double total_without = 0.0, total_with = 0.0;
+    for (int pair = 0; pair < 4; ++pair) {
+      double without = 0.0, with = 0.0;
+      const PlanResult a = plan(false, without), b = plan(true, with);
+      bool same = a.evaluations == b.evaluations && a.best.size() == b.best.size();
+      for (std::size_t i = 0; same && i < a.best.size(); ++i)
+        same = a.best[i].energy == b.best[i].energy && a.best[i].state == b.best[i].state;
+      if (!same) bench.SkipWithError("plans with and without cells differ");
+      total_without += without;
+      total_with += with;
+      ratios.push_back(with / without);
+    }
+    std::sort(ratios.begin(), ratios.end());
+    bench.counters["s_without"] = total_without / 4;
+    bench.counters["s_with"] = total_with / 4;
+    bench.counters["median_ratio"] = 0.5 * (ratios[1] + ratios[2]);
+  }
+}
+
 void registerAll() {
   const fs::path shared = fs::path(EVOGRASP_BENCH_SHARED_DIR) / "graspit-models" / "models";
   if (!fs::is_directory(shared)) {
@@ -151,6 +235,19 @@ void registerAll() {
   }
   const fs::path hand = shared / "robots/Barrett/Barrett.xml";
   const fs::path object = shared / "objects/glass.xml";
+  for (bool near : {false, true})
+    benchmark::RegisterBenchmark(
+        ("SelfCells/Barrett/glass" + std::string(near ? "/near" : "/uniform") + "/versus_none")
+            .c_str(),
+        [=](benchmark::State& s) { versusNone(s, hand, object, near); })
+        ->Iterations(1)
+        ->Unit(benchmark::kSecond)
+        ->UseRealTime();
+  benchmark::RegisterBenchmark("SelfCells/Barrett/glass/ga/versus_none",
+                               [=](benchmark::State& s) { gaVersusNone(s, hand, object); })
+      ->Iterations(1)
+      ->Unit(benchmark::kSecond)
+      ->UseRealTime();
   for (int amplitudes : {2, 3}) {
     const std::string name = "Barrett" + std::string(amplitudes == 3 ? "3EG" : "") + "/glass";
     for (bool near : {false, true}) {

@@ -85,6 +85,7 @@ std::uint64_t SelfCollisionCells::descend(const double* amplitudes,
     if (word == 0) {
       word = fill(lo, hi, inherited, scratch);
       node.word.store(word, std::memory_order_release);
+      fills_.fetch_add(1, std::memory_order_relaxed);
     }
     visit(lo, hi, word);
     const std::uint64_t clear = word & kClearBits;

@@ -20,12 +20,13 @@ struct SelfCollisionCellsOptions {
   // Cells kept at most (16 bytes each, allocated up front); once they are used up, cells stop
   // splitting, which only costs speed.
   std::size_t max_cells = std::size_t{1} << 17;
-  // Cells at least this deep split only after visits_before_split lookups: filling one costs a
-  // few evaluations, and a fine cell pays that back only in a region the search keeps coming
-  // back to. Shallower cells split on first use: fewer than 2^eager_depth of them ever do, each
-  // shared by many states.
-  int eager_depth = 14;
+  // A cell splits only after visits_before_split lookups: filling one costs a few evaluations,
+  // and a fine cell pays that back only in a region the search keeps coming back to. Cells
+  // shallower than eager_depth split on first use instead (fewer than 2^eager_depth of them
+  // ever do). That pays for uniformly drawn states, which a GA population soon stops being:
+  // there the eager cells cost more than they save, hence 0.
   int visits_before_split = 16;
+  int eager_depth = 0;
   // A pair counts as clear of the other link only with this much room beyond the motion bound,
   // far above the rounding of the poses and of the distance walk.
   double slack_mm = 1e-3;
@@ -60,8 +61,10 @@ struct SelfCollisionCellsScratch {
 //
 // Cells are filled lazily, on first use, from any thread: every cell word is an atomic written
 // once with a value that depends only on the cell, so two threads filling the same cell store the
-// same word, and answers never depend on the order or the number of threads. Refers to the hand,
-// the space and the collision model, which must outlive it (GraspProblem owns all four).
+// same word. Which cells exist depends on the order of lookups (a cell splits after enough of
+// them; the store may run out), so the pairs skipped for a state may differ between runs and
+// thread counts; legality never does, as only proven pairs are skipped. Refers to the hand, the
+// space and the collision model, which must outlive it (GraspProblem owns all four).
 class SelfCollisionCells {
  public:
   // Cells hold up to this many pairs (bits of a word that also keeps the split axis); further
@@ -89,7 +92,11 @@ class SelfCollisionCells {
   };
   std::vector<Cell> cellPath(const double* amplitudes, SelfCollisionCellsScratch& scratch) const;
 
+  // Cells allocated so far (both children of every split), of at most max_cells.
   std::size_t cellsUsed() const;
+  // Cells filled so far; a cell two threads raced to fill counts twice, as its work was done
+  // twice. For reports of what filling costs.
+  std::size_t fills() const { return fills_.load(std::memory_order_relaxed); }
   std::size_t bytes() const;
 
  private:
@@ -118,6 +125,7 @@ class SelfCollisionCells {
   std::size_t capacity_ = 0;
   std::unique_ptr<Node[]> nodes_;
   mutable std::atomic<std::size_t> used_{1};  // node 0 is the whole box
+  mutable std::atomic<std::size_t> fills_{0};
 };
 
 }  // namespace evograsp

@@ -20,8 +20,10 @@ struct GraspProblemOptions {
   HandCollisionOptions collision;
   std::optional<SearchSpace> space;  // the hand's default space when absent
   // Self-collision cells over the amplitude box are built for spaces with at most this many
-  // amplitudes (never more than SelfCollisionCells::kMaxAmplitudes); 0 turns them off.
-  int self_cells_max_amplitudes = SelfCollisionCells::kMaxAmplitudes;
+  // amplitudes (never more than SelfCollisionCells::kMaxAmplitudes); 0 turns them off. Three
+  // amplitudes need so many cells that uniformly drawn states get slower (Barrett with three
+  // made-up amplitudes: +44% per state after 150k states), though GA runs still gain; hence 2.
+  int self_cells_max_amplitudes = 2;
   SelfCollisionCellsOptions self_cells;
 };
 

@@ -45,6 +45,7 @@ GraspProblemOptions threeAmplitudeBarrett(const HandModel& hand) {
   basis.eigenvalues = {0.5, 0.5, 0.5};
   GraspProblemOptions options;
   options.space = SearchSpace(hand.X_HA, basis, hand.dofMin(), hand.dofMax());
+  options.self_cells_max_amplitudes = 3;  // not built for three by default
   return options;
 }
 
@@ -264,6 +265,10 @@ TEST(SelfCollisionCells, OnlyForFewAmplitudes) {
   const GraspProblem human(io::loadHand(models / "robots/HumanHand/HumanHand20DOF.xml"),
                            io::loadObject(models / "objects/glass.xml"));
   EXPECT_EQ(human.selfCollisionCells(), nullptr);  // six amplitudes
+  const HandModel barrett = io::loadHand(models / "robots/Barrett/Barrett.xml");
+  GraspProblemOptions three = threeAmplitudeBarrett(barrett);
+  three.self_cells_max_amplitudes = 2;  // the default
+  EXPECT_EQ(barrettGlass(three)->selfCollisionCells(), nullptr);
   GraspProblemOptions off;
   off.self_cells_max_amplitudes = 0;
   EXPECT_EQ(barrettGlass(off)->selfCollisionCells(), nullptr);

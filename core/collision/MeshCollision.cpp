@@ -229,8 +229,9 @@ bool boxesApart(const fcl::OBB<double>& a, const fcl::OBB<double>& b, const Eige
   return fcl::obbDisjoint(R_ab, T_ab, Vec3(a.extent + Vec3::Constant(distance)), b.extent);
 }
 
-// The walk of treesTouch with the grown boxes of boxesApart instead of plain overlap: a volume
-// pair farther apart than `distance` holds no triangle pair within it. Each pair's distance is
+// The walk of treesTouch with the grown boxes of boxesApart instead of plain overlap, and the
+// swept-sphere distance when the distance is large against the boxes: a volume pair farther
+// apart than `distance` holds no triangle pair within it. Each pair's distance is
 // taken when it is split off its parent, so that the nearer child pair is visited first: a "within"
 // answer (the common one) then comes after a few descents. Every pair is tested once either way.
 bool treesWithin(const CollisionMesh::Impl& a, const CollisionMesh::Impl& b,
@@ -248,6 +249,12 @@ bool treesWithin(const CollisionMesh::Impl& a, const CollisionMesh::Impl& b,
     const fcl::BVNode<fcl::OBBRSSd>& na = a.bvh.getBV(ia);
     const fcl::BVNode<fcl::OBBRSSd>& nb = b.bvh.getBV(ib);
     if (boxesApart(na.bv.obb, nb.bv.obb, R, T, distance)) continue;
+    // A box grown by a distance comparable to its size holds far more than the points that
+    // near it; the swept-sphere distance is then worth its cost.
+    if (distance > 0.25 * std::min(a.node_size[static_cast<std::size_t>(ia)],
+                                   b.node_size[static_cast<std::size_t>(ib)]) &&
+        fcl::distance(R, T, na.bv, nb.bv) > distance)
+      continue;
     const bool leaf_a = na.isLeaf(), leaf_b = nb.isLeaf();
     if (leaf_a && leaf_b) {
       const int ta = na.primitiveId(), tb = nb.primitiveId();

@@ -89,7 +89,8 @@ bool meshesCollide(const CollisionMesh& a, const Eigen::Isometry3d& X_WA, const 
 
 // True unless the two triangle soups are proven more than `distance_mm` apart: false means every
 // point of `a` is farther than `distance_mm` from every point of `b`. Walks the same trees as
-// meshesCollide, pruning box pairs that stay apart with one box grown by `distance_mm`, and
+// meshesCollide, pruning box pairs that stay apart with one box grown by `distance_mm` (or,
+// for distances large against the boxes, whose swept-sphere distance exceeds it), and
 // compares exact triangle distances at the leaves; stops at the first pair that comes within the
 // distance. Much cheaper than meshDistance when only a threshold matters (proving that a pair
 // stays apart while the links move by a bounded amount). Rounding may only err towards true.

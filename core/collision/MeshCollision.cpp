@@ -160,13 +160,47 @@ fcl::Transform3d toFcl(const Eigen::Isometry3d& X) {
   return t;
 }
 
+// Triangle ta of a and triangle tb of b in a's frame, shifted so that ta's first corner is the
+// origin: the triangle tests then work on small coordinates near the contact, not on the link's.
+struct PlacedPair {
+  PlacedPair(const CollisionMesh::Impl& a, const CollisionMesh::Impl& b, const Eigen::Matrix3d& R,
+             const Vec3& T, int ta, int tb)
+      : degenerate_a(a.degenerate[static_cast<std::size_t>(ta)]),
+        degenerate_b(b.degenerate[static_cast<std::size_t>(tb)]) {
+    const fcl::Triangle& ka = a.bvh.tri_indices[ta];
+    const fcl::Triangle& kb = b.bvh.tri_indices[tb];
+    const auto& va = a.bvh.vertices;
+    const auto& vb = b.bvh.vertices;
+    const Vec3 origin = va[ka[0]];
+    p[0] = Vec3::Zero();
+    p[1] = va[ka[1]] - origin;
+    p[2] = va[ka[2]] - origin;
+    const Vec3 shift = T - origin;
+    for (int i = 0; i < 3; ++i) q[i] = R * vb[kb[i]] + shift;
+  }
+  Vec3 p[3], q[3];
+  bool degenerate_a, degenerate_b;
+};
+
+// FCL's descent rule: split the larger volume, or the one that is not a leaf.
+void pushChildren(const CollisionMesh::Impl& a, const CollisionMesh::Impl& b, int ia, int ib,
+                  const fcl::BVNode<fcl::OBBRSSd>& na, const fcl::BVNode<fcl::OBBRSSd>& nb,
+                  std::vector<std::pair<int, int>>& stack) {
+  if (nb.isLeaf() || (!na.isLeaf() && a.node_size[static_cast<std::size_t>(ia)] >
+                                          b.node_size[static_cast<std::size_t>(ib)])) {
+    stack.emplace_back(na.leftChild(), ib);
+    stack.emplace_back(na.rightChild(), ib);
+  } else {
+    stack.emplace_back(ia, nb.leftChild());
+    stack.emplace_back(ia, nb.rightChild());
+  }
+}
+
 // The bounding-volume tree walk of FCL's MeshCollisionTraversalNodeOBBRSS (same box test, same
 // descent rule: split the larger volume), with our triangle test at the leaves. R, T place b's
 // frame in a's.
 bool treesTouch(const CollisionMesh::Impl& a, const CollisionMesh::Impl& b,
                 const Eigen::Matrix3d& R, const Vec3& T, std::vector<std::pair<int, int>>& stack) {
-  const auto& va = a.bvh.vertices;
-  const auto& vb = b.bvh.vertices;
   stack.clear();
   stack.emplace_back(0, 0);
   while (!stack.empty()) {
@@ -175,28 +209,12 @@ bool treesTouch(const CollisionMesh::Impl& a, const CollisionMesh::Impl& b,
     const fcl::BVNode<fcl::OBBRSSd>& na = a.bvh.getBV(ia);
     const fcl::BVNode<fcl::OBBRSSd>& nb = b.bvh.getBV(ib);
     if (!fcl::overlap(R, T, na.bv, nb.bv)) continue;
-    const bool leaf_a = na.isLeaf(), leaf_b = nb.isLeaf();
-    if (leaf_a && leaf_b) {
-      const int ta = na.primitiveId(), tb = nb.primitiveId();
-      const fcl::Triangle& ka = a.bvh.tri_indices[ta];
-      const fcl::Triangle& kb = b.bvh.tri_indices[tb];
-      const Vec3 origin = va[ka[0]];
-      const Vec3 p[3] = {Vec3::Zero(), va[ka[1]] - origin, va[ka[2]] - origin};
-      const Vec3 shift = T - origin;
-      const Vec3 q[3] = {R * vb[kb[0]] + shift, R * vb[kb[1]] + shift, R * vb[kb[2]] + shift};
-      if (trianglesTouch(p, a.degenerate[static_cast<std::size_t>(ta)], q,
-                         b.degenerate[static_cast<std::size_t>(tb)]))
-        return true;
+    if (na.isLeaf() && nb.isLeaf()) {
+      const PlacedPair pair(a, b, R, T, na.primitiveId(), nb.primitiveId());
+      if (trianglesTouch(pair.p, pair.degenerate_a, pair.q, pair.degenerate_b)) return true;
       continue;
     }
-    if (leaf_b || (!leaf_a && a.node_size[static_cast<std::size_t>(ia)] >
-                                  b.node_size[static_cast<std::size_t>(ib)])) {
-      stack.emplace_back(na.leftChild(), ib);
-      stack.emplace_back(na.rightChild(), ib);
-    } else {
-      stack.emplace_back(ia, nb.leftChild());
-      stack.emplace_back(ia, nb.rightChild());
-    }
+    pushChildren(a, b, ia, ib, na, nb, stack);
   }
   return false;
 }
@@ -204,16 +222,8 @@ bool treesTouch(const CollisionMesh::Impl& a, const CollisionMesh::Impl& b,
 // Triangle ta of a against triangle tb of b placed by R, T in a's frame.
 bool trianglePairWithin(const CollisionMesh::Impl& a, const CollisionMesh::Impl& b,
                         const Eigen::Matrix3d& R, const Vec3& T, int ta, int tb, double distance) {
-  const fcl::Triangle& ka = a.bvh.tri_indices[ta];
-  const fcl::Triangle& kb = b.bvh.tri_indices[tb];
-  const auto& va = a.bvh.vertices;
-  const auto& vb = b.bvh.vertices;
-  const Vec3 origin = va[ka[0]];
-  const Vec3 p[3] = {Vec3::Zero(), va[ka[1]] - origin, va[ka[2]] - origin};
-  const Vec3 shift = T - origin;
-  const Vec3 q[3] = {R * vb[kb[0]] + shift, R * vb[kb[1]] + shift, R * vb[kb[2]] + shift};
-  return trianglesWithin(p, a.degenerate[static_cast<std::size_t>(ta)], q,
-                         b.degenerate[static_cast<std::size_t>(tb)], distance);
+  const PlacedPair pair(a, b, R, T, ta, tb);
+  return trianglesWithin(pair.p, pair.degenerate_a, pair.q, pair.degenerate_b, distance);
 }
 
 // True when every point of box b (placed by R, T in a's frame) is farther than `distance` from
@@ -255,8 +265,7 @@ bool treesWithin(const CollisionMesh::Impl& a, const CollisionMesh::Impl& b,
                                    b.node_size[static_cast<std::size_t>(ib)]) &&
         fcl::distance(R, T, na.bv, nb.bv) > distance)
       continue;
-    const bool leaf_a = na.isLeaf(), leaf_b = nb.isLeaf();
-    if (leaf_a && leaf_b) {
+    if (na.isLeaf() && nb.isLeaf()) {
       const int ta = na.primitiveId(), tb = nb.primitiveId();
       if (trianglePairWithin(a, b, R, T, ta, tb, distance)) {
         if (witness) *witness = {ta, tb};
@@ -264,14 +273,7 @@ bool treesWithin(const CollisionMesh::Impl& a, const CollisionMesh::Impl& b,
       }
       continue;
     }
-    if (leaf_b || (!leaf_a && a.node_size[static_cast<std::size_t>(ia)] >
-                                  b.node_size[static_cast<std::size_t>(ib)])) {
-      stack.emplace_back(na.leftChild(), ib);
-      stack.emplace_back(na.rightChild(), ib);
-    } else {
-      stack.emplace_back(ia, nb.leftChild());
-      stack.emplace_back(ia, nb.rightChild());
-    }
+    pushChildren(a, b, ia, ib, na, nb, stack);
   }
   return false;
 }

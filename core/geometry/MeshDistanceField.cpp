@@ -54,6 +54,47 @@ double coneSine(const Eigen::Vector3d& cs, double rs, const Eigen::Vector3d& c, 
   return d > r ? r / d : 1.0;
 }
 
+// Which part of triangle (a, b, c) is closest to every point of the cube of half side h around
+// p: 0-2 the corners a, b, c, 3-5 the edges ab, bc, ca, 6 the face's interior, or -1 when
+// that varies over the cube. Each part's region is an intersection of half-spaces, so it
+// holds the cube when it holds the cube's extreme point for each; `margin` keeps points near a
+// region's border out, where closestPointOnTriangle's rounding may pick the neighbour.
+int cubeFeature(const Eigen::Vector3d& p, double h, const Eigen::Vector3d& a,
+                const Eigen::Vector3d& b, const Eigen::Vector3d& c, double margin) {
+  const Eigen::Vector3d v[3] = {a, b, c};
+  const Eigen::Vector3d n = (b - a).cross(c - a);
+  if (!(n.squaredNorm() > 1e-8 * (b - a).squaredNorm() * (c - a).squaredNorm())) return -1;
+  // g.(q - o) >= margin for every q of the cube.
+  const auto above = [&](const Eigen::Vector3d& g, const Eigen::Vector3d& o) {
+    return g.dot(p - o) - h * g.cwiseAbs().sum() >= margin * g.norm();
+  };
+  for (int k = 0; k < 3; ++k) {
+    const Eigen::Vector3d& o = v[k];
+    const Eigen::Vector3d& next = v[(k + 1) % 3];
+    const Eigen::Vector3d& prev = v[(k + 2) % 3];
+    if (above(o - next, o) && above(o - prev, o)) return k;
+  }
+  for (int k = 0; k < 3; ++k) {
+    const Eigen::Vector3d& o = v[k];
+    const Eigen::Vector3d& e = v[(k + 1) % 3];
+    const Eigen::Vector3d& opposite = v[(k + 2) % 3];
+    const Eigen::Vector3d edge = e - o;
+    // In the triangle's plane, perpendicular to the edge, pointing away from the third corner.
+    Eigen::Vector3d out = edge.cross(n);
+    if (out.dot(opposite - o) > 0.0) out = -out;
+    if (above(edge, o) && above(-edge, e) && above(out, o)) return 3 + k;
+  }
+  bool inside = true;
+  for (int k = 0; k < 3 && inside; ++k) {
+    const Eigen::Vector3d& o = v[k];
+    const Eigen::Vector3d edge = v[(k + 1) % 3] - o;
+    Eigen::Vector3d out = edge.cross(n);
+    if (out.dot(v[(k + 2) % 3] - o) > 0.0) out = -out;
+    inside = above(-out, o);
+  }
+  return inside ? 6 : -1;
+}
+
 }  // namespace
 
 bool MeshDistanceField::Grid::locate(const Eigen::Vector3d& p, std::size_t& index) const {
@@ -220,6 +261,29 @@ double MeshDistanceField::triangleDistance2(int t, const Eigen::Vector3d& p,
                                             Eigen::Vector3d& q) const {
   const Triangle& tri = triangles_[static_cast<std::size_t>(t)];
   q = closestPointOnTriangle(p, tri.a, tri.b, tri.c);
+  return (p - q).squaredNorm();
+}
+
+double MeshDistanceField::candidateDistance2(const Candidate& candidate, const Eigen::Vector3d& p,
+                                             Eigen::Vector3d& q) const {
+  const int feature = candidate.feature;
+  if (feature < 0) return triangleDistance2(candidate.triangle, p, q);
+  const Triangle& tri = triangles_[static_cast<std::size_t>(candidate.triangle)];
+  const Eigen::Vector3d* v[3] = {&tri.a, &tri.b, &tri.c};
+  const Eigen::Vector3d& o = *v[feature % 3];
+  if (feature < 3) {
+    q = o;
+  } else if (feature == 6) {
+    const Eigen::Vector3d n = (tri.b - tri.a).cross(tri.c - tri.a);
+    q = p - (n.dot(p - tri.a) / n.squaredNorm()) * n;
+  } else {
+    // The segment's interior point, as closestPointOnTriangle computes it for that edge.
+    const Eigen::Vector3d& e = *v[(feature + 1) % 3];
+    const Eigen::Vector3d edge = e - o;
+    const double from_o = edge.dot(p - o), from_e = edge.dot(p - e);
+    const double den = from_o - from_e;
+    q = den > 0.0 ? Eigen::Vector3d(o + (from_o / den) * edge) : o;
+  }
   return (p - q).squaredNorm();
 }
 
@@ -461,6 +525,46 @@ MeshDistanceField::CellPlane MeshDistanceField::cellPlane(const std::vector<Near
   return plane;
 }
 
+void MeshDistanceField::dropSharedFeatures(const Eigen::Vector3d& c, double half_side,
+                                           const std::vector<Near>& near,
+                                           std::vector<Near>& kept) const {
+  // Triangles around a vertex (or on both sides of an edge) whose closest part over the whole
+  // cell is that vertex (edge) have the same distance everywhere in it: far from the mesh most
+  // lists hold several such copies, and a query would test each. One is kept, the lowest index.
+  struct Shared {
+    Eigen::Vector3d p, q;  // the vertex twice, or the edge's ends in lexicographic order
+    std::size_t at;        // into kept
+  };
+  const auto less = [](const Eigen::Vector3d& x, const Eigen::Vector3d& y) {
+    return std::lexicographical_compare(x.data(), x.data() + 3, y.data(), y.data() + 3);
+  };
+  std::vector<Shared> shared;
+  kept.clear();
+  for (const Near& e : near) {
+    const Triangle& t = triangles_[static_cast<std::size_t>(e.triangle)];
+    const Eigen::Vector3d v[3] = {t.a, t.b, t.c};
+    const int feature = cubeFeature(c, half_side, t.a, t.b, t.c, 1e-9 * (1.0 + e.distance));
+    if (feature < 0 || feature == 6) {
+      kept.push_back(e);
+      kept.back().feature = feature;
+      continue;
+    }
+    Eigen::Vector3d p = v[feature % 3], q = feature < 3 ? p : v[(feature + 1) % 3];
+    if (less(q, p)) std::swap(p, q);
+    const auto same = std::find_if(shared.begin(), shared.end(),
+                                   [&](const Shared& s) { return s.p == p && s.q == q; });
+    if (same == shared.end()) {
+      shared.push_back({p, q, kept.size()});
+      kept.push_back(e);
+      kept.back().feature = feature;
+    } else if (e.triangle < kept[same->at].triangle) {
+      // The same part, at its own index in this triangle.
+      kept[same->at].triangle = e.triangle;
+      kept[same->at].feature = feature;
+    }
+  }
+}
+
 void MeshDistanceField::fillGrid(Grid& grid, const Grid* inner, bool refine, bool planes) const {
   const std::size_t cells = grid.cellCount();
   grid.bricks = (grid.dims.array() + 3) / 4;
@@ -489,7 +593,7 @@ void MeshDistanceField::fillGrid(Grid& grid, const Grid* inner, bool refine, boo
   std::atomic<std::size_t> next{0};
 
   const auto worker = [&]() {
-    std::vector<Near> block_near, near;
+    std::vector<Near> block_near, near, kept;
     int seed = -1;
     for (std::size_t b = next++; b < block_count; b = next++) {
       const Eigen::Vector3i bi(static_cast<int>(b % static_cast<std::size_t>(blocks.x())),
@@ -523,11 +627,13 @@ void MeshDistanceField::fillGrid(Grid& grid, const Grid* inner, bool refine, boo
                      (l.distance == r.distance && l.triangle < r.triangle);
             });
             const double eps = 1e-7 + 1e-9 * near.front().distance;
-            for (const Near& e : near) {
+            dropSharedFeatures(c, half_side, near, kept);
+            for (const Near& e : kept) {
               // Rounded down so it stays a lower bound after the narrowing to float.
               const float lb =
                   std::nextafter(static_cast<float>(std::max(0.0, e.distance - eps)), 0.0f);
-              Candidate candidate{e.triangle, std::max(0.0f, lb), {0, 0, 0}, 0};
+              Candidate candidate{
+                  e.triangle, std::max(0.0f, lb), {0, 0, 0}, static_cast<std::int16_t>(e.feature)};
               // On the triangle there is no supporting direction: a zero normal and a zero
               // bound make the query test it.
               if (e.distance > eps) {
@@ -543,7 +649,7 @@ void MeshDistanceField::fillGrid(Grid& grid, const Grid* inner, bool refine, boo
               grid.planes[Grid::brickIndex(x, y, z, grid.bricks)] =
                   cellPlane(near, c, half_side, eps);
             result.cells.push_back(cell);
-            counts[cell] = static_cast<std::uint32_t>(near.size());
+            counts[cell] = static_cast<std::uint32_t>(kept.size());
           }
     }
   };
@@ -611,7 +717,7 @@ ClosestPointResult MeshDistanceField::queryGrid(const Grid& grid, std::size_t ce
     const double lb = d + it->normal[0] * scaled.x() + it->normal[1] * scaled.y() +
                       it->normal[2] * scaled.z() - slack;
     if (lb > 0.0 && lb * lb > best2) continue;
-    const double d2 = triangleDistance2(it->triangle, p, q);
+    const double d2 = candidateDistance2(*it, p, q);
     if (d2 < best2 || (d2 == best2 && it->triangle < best)) {
       best2 = d2;
       best = it->triangle;

@@ -114,7 +114,10 @@ class MeshDistanceField {
     std::int32_t triangle;
     float lower_bound;
     std::int16_t normal[3];  // n * kNormalScale
-    std::int16_t unused;
+    // The triangle's part closest to every point of the cell (see cubeFeature): corner k
+    // (0-2), edge k to k + 1 (3-5), the face (6), or -1 when it varies and the full test is
+    // needed.
+    std::int16_t feature;
   };
   // A plane bound of one cell: every triangle t that can be closest in the cell satisfies
   // dist(p, t) >= d_t + n_t.(p - c) (the distance to a convex set lies above its tangent
@@ -219,16 +222,25 @@ class MeshDistanceField {
     int triangle;
     double distance;
     Eigen::Vector3d point;  // closest point of the triangle
+    int feature = -1;       // as Candidate::feature, once known
   };
   // The triangles that can be closest to some point of the cube of half side `half_side` around
   // c, searched in `source` (a superset for that cube) or, when null, in the whole mesh.
   // `refine` repeats the final test on the 8 half-size sub-cubes.
   void gather(const Eigen::Vector3d& c, double half_side, const std::vector<Near>* source,
               bool refine, int& seed, std::vector<Near>& near) const;
+  // `near` (sorted by distance) without the triangles whose distance over the whole cell equals
+  // another one's (they share the vertex or edge closest to every point of the cell), each with
+  // its feature.
+  void dropSharedFeatures(const Eigen::Vector3d& c, double half_side, const std::vector<Near>& near,
+                          std::vector<Near>& kept) const;
   // The plane bound of the cell centred at c, from its complete candidate list `near`.
   static CellPlane cellPlane(const std::vector<Near>& near, const Eigen::Vector3d& c,
                              double half_side, double eps);
   double triangleDistance2(int t, const Eigen::Vector3d& p, Eigen::Vector3d& q) const;
+  // triangleDistance2 for a candidate, using its known closest part when it has one.
+  double candidateDistance2(const Candidate& candidate, const Eigen::Vector3d& p,
+                            Eigen::Vector3d& q) const;
   // Exact nearest triangle through the tree; best2/best_triangle carry an initial bound.
   void bvhNearest(const Eigen::Vector3d& p, double& best2, int& best_triangle) const;
   // Every triangle within distance `radius` of p, with its distance.

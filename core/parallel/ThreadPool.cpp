@@ -18,7 +18,7 @@ ThreadPool::~ThreadPool() {
   for (auto& t : workers_) t.join();
 }
 
-void ThreadPool::parallelFor(std::size_t n, const RangeFunction& fn) {
+void ThreadPool::parallelFor(std::size_t n, const RangeFunction& fn, std::size_t max_chunk) {
   if (n == 0) return;
   if (workers_.empty() || n == 1) {
     fn(0, n, 0);
@@ -32,6 +32,7 @@ void ThreadPool::parallelFor(std::size_t n, const RangeFunction& fn) {
     // making the chunk bookkeeping noticeable.
     const std::size_t target_chunks = static_cast<std::size_t>(size()) * 4;
     chunk_ = std::max<std::size_t>(1, (n + target_chunks - 1) / target_chunks);
+    if (max_chunk > 0) chunk_ = std::min(chunk_, max_chunk);
     next_chunk_ = 0;
     chunks_left_ = (n + chunk_ - 1) / chunk_;
     error_ = nullptr;

@@ -26,7 +26,9 @@ class ThreadPool {
   using RangeFunction = std::function<void(std::size_t begin, std::size_t end, int worker)>;
   // Runs fn over [0, n) in chunks and returns when all are done. Not re-entrant: one loop at a
   // time per pool. The first exception thrown by fn is rethrown here after all chunks end.
-  void parallelFor(std::size_t n, const RangeFunction& fn);
+  // Chunks hold at most max_chunk items when it is positive: loops of few items whose costs
+  // differ a lot (a GA child may need dozens of redraws) balance only with small chunks.
+  void parallelFor(std::size_t n, const RangeFunction& fn, std::size_t max_chunk = 0);
 
  private:
   void workerLoop(int worker);

@@ -82,16 +82,19 @@ PlanResult GeneticPlanner::run(std::uint64_t seed, PlanObserver* observer, const
 
   // Initial population: uniformly random legal individuals.
   std::atomic<bool> impossible{false};
-  pool.parallelFor(static_cast<std::size_t>(total), [&](std::size_t b, std::size_t e, int w) {
-    for (std::size_t i = b; i < e && !impossible && !aborted; ++i) {
-      Rng rng = Rng::stream(seed, P.random, 0, i);
-      const DrawOutcome o =
-          drawLegalUniform(space_, objective_, w, rng, P.max_initial_attempts, outOfTime,
-                           population.data() + i * d, energies[i], repeats[i]);
-      if (o == DrawOutcome::Impossible) impossible = true;
-      if (o == DrawOutcome::Interrupted) aborted = true;
-    }
-  });
+  pool.parallelFor(
+      static_cast<std::size_t>(total),
+      [&](std::size_t b, std::size_t e, int w) {
+        for (std::size_t i = b; i < e && !impossible && !aborted; ++i) {
+          Rng rng = Rng::stream(seed, P.random, 0, i);
+          const DrawOutcome o =
+              drawLegalUniform(space_, objective_, w, rng, P.max_initial_attempts, outOfTime,
+                               population.data() + i * d, energies[i], repeats[i]);
+          if (o == DrawOutcome::Impossible) impossible = true;
+          if (o == DrawOutcome::Interrupted) aborted = true;
+        }
+      },
+      1);
   for (long r : repeats) result.illegal_repeats += r;
   if (impossible)
     throw InvalidArgument("GA: no legal state found in " + std::to_string(P.max_initial_attempts) +
@@ -176,52 +179,55 @@ PlanResult GeneticPlanner::run(std::uint64_t seed, PlanObserver* observer, const
     std::fill(capped.begin(), capped.end(), 0);
 
     const auto pairs = static_cast<std::size_t>(n / 2);
-    pool.parallelFor(pairs, [&](std::size_t b, std::size_t e, int w) {
-      for (std::size_t pair = b; pair < e && !aborted; ++pair) {
-        Rng rng = Rng::stream(seed, P.random, static_cast<std::uint64_t>(generation), pair);
-        const double* parents[2] = {
-            population.data() + static_cast<std::size_t>(mating_pool[2 * pair]) * d,
-            population.data() + static_cast<std::size_t>(mating_pool[2 * pair + 1]) * d};
-        const double parent_energy[2] = {
-            energies[static_cast<std::size_t>(mating_pool[2 * pair])],
-            energies[static_cast<std::size_t>(mating_pool[2 * pair + 1])]};
-        for (std::size_t c = 0; c < 2; ++c) {
-          const std::size_t slot = 2 * pair + c;
-          double* child = children.data() + slot * d;
-          long attempts = 0;
-          for (;;) {
-            const bool crossover = rng.flip(P.crossover_probability);
-            for (int k = 0; k < dim; ++k) {
-              const VariableRange& r = space_.range(k);
-              double gene = parents[c][k];
-              if (crossover)
-                gene = blendCrossoverGene(parents[0][k], parents[1][k], r.min, r.max, P.alpha,
-                                          P.sampling, rng);
-              if (rng.flip(P.mutation_probability))
-                gene = gaussianMutationGene(gene, r.min, r.max, P.k_sigma, P.mutation, rng);
-              child[k] = gene;
-            }
-            const Evaluation ev = objective_.evaluate(child, w);
-            if (ev.legal) {
-              child_energies[slot] = ev.energy;
-              break;
-            }
-            ++repeats[slot];
-            if (++attempts >= P.max_illegal_redraws) {
-              // Said in the result rather than looping on: the child is its parent again.
-              std::copy(parents[c], parents[c] + dim, child);
-              child_energies[slot] = parent_energy[c];
-              capped[slot] = 1;
-              break;
-            }
-            if ((attempts & 15) == 0 && outOfTime()) {
-              aborted = true;
-              return;
+    pool.parallelFor(
+        pairs,
+        [&](std::size_t b, std::size_t e, int w) {
+          for (std::size_t pair = b; pair < e && !aborted; ++pair) {
+            Rng rng = Rng::stream(seed, P.random, static_cast<std::uint64_t>(generation), pair);
+            const double* parents[2] = {
+                population.data() + static_cast<std::size_t>(mating_pool[2 * pair]) * d,
+                population.data() + static_cast<std::size_t>(mating_pool[2 * pair + 1]) * d};
+            const double parent_energy[2] = {
+                energies[static_cast<std::size_t>(mating_pool[2 * pair])],
+                energies[static_cast<std::size_t>(mating_pool[2 * pair + 1])]};
+            for (std::size_t c = 0; c < 2; ++c) {
+              const std::size_t slot = 2 * pair + c;
+              double* child = children.data() + slot * d;
+              long attempts = 0;
+              for (;;) {
+                const bool crossover = rng.flip(P.crossover_probability);
+                for (int k = 0; k < dim; ++k) {
+                  const VariableRange& r = space_.range(k);
+                  double gene = parents[c][k];
+                  if (crossover)
+                    gene = blendCrossoverGene(parents[0][k], parents[1][k], r.min, r.max, P.alpha,
+                                              P.sampling, rng);
+                  if (rng.flip(P.mutation_probability))
+                    gene = gaussianMutationGene(gene, r.min, r.max, P.k_sigma, P.mutation, rng);
+                  child[k] = gene;
+                }
+                const Evaluation ev = objective_.evaluate(child, w);
+                if (ev.legal) {
+                  child_energies[slot] = ev.energy;
+                  break;
+                }
+                ++repeats[slot];
+                if (++attempts >= P.max_illegal_redraws) {
+                  // Said in the result rather than looping on: the child is its parent again.
+                  std::copy(parents[c], parents[c] + dim, child);
+                  child_energies[slot] = parent_energy[c];
+                  capped[slot] = 1;
+                  break;
+                }
+                if ((attempts & 15) == 0 && outOfTime()) {
+                  aborted = true;
+                  return;
+                }
+              }
             }
           }
-        }
-      }
-    });
+        },
+        1);
     for (long r : repeats) result.illegal_repeats += r;
     if (aborted) {
       // The unfinished generation is dropped; everything found before stays.

@@ -51,5 +51,30 @@ TEST(ThreadPool, WorkersDoNotShareAChunk) {
   EXPECT_EQ(std::accumulate(per_worker.begin(), per_worker.end(), 0L), 500000L);
 }
 
+TEST(ThreadPool, ChunksHoldAtMostMaxChunkItems) {
+  for (int threads : {1, 2, 3}) {
+    ThreadPool pool(threads);
+    for (std::size_t max_chunk : {1u, 3u}) {
+      std::vector<std::atomic<int>> hits(101);
+      std::atomic<std::size_t> largest{0};
+      pool.parallelFor(
+          hits.size(),
+          [&](std::size_t b, std::size_t e, int) {
+            std::size_t seen = largest;
+            while (e - b > seen && !largest.compare_exchange_weak(seen, e - b)) {
+            }
+            for (std::size_t i = b; i < e; ++i) ++hits[i];
+          },
+          max_chunk);
+      for (std::size_t i = 0; i < hits.size(); ++i) ASSERT_EQ(hits[i], 1) << i;
+      // One thread runs the whole range in one call; a pool splits it.
+      if (threads == 1)
+        EXPECT_EQ(largest, hits.size());
+      else
+        EXPECT_LE(largest, max_chunk);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace evograsp

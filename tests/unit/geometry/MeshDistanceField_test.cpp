@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <random>
 #include <thread>
 #include <utility>
@@ -167,6 +168,41 @@ TEST(MeshDistanceField, MiddleGridAndTightBoundsAreExactAndBelowTheDistance) {
       EXPECT_LT(slack_near / near_count, 0.5);
     }
   }
+}
+
+// A cone of many thin sides: far above the apex every side's closest point is the apex, so the
+// outer cells there need one candidate, not one per side, and the answer is the apex itself.
+TEST(MeshDistanceField, SidesSharingTheClosestVertexAreOneCandidate) {
+  TriangleMesh cone;
+  constexpr int kSides = 48;
+  cone.vertices.emplace_back(0, 0, 40);  // apex
+  cone.vertices.emplace_back(0, 0, 0);   // base centre
+  for (int i = 0; i < kSides; ++i) {
+    const double a = 2.0 * M_PI * i / kSides;
+    cone.vertices.emplace_back(10 * std::cos(a), 10 * std::sin(a), 0);
+  }
+  for (int i = 0; i < kSides; ++i) {
+    const int j = 2 + i, k = 2 + (i + 1) % kSides;
+    cone.triangles.emplace_back(0, j, k);
+    cone.triangles.emplace_back(1, k, j);
+  }
+  const MeshDistanceField field(cone, {2, 5, 10, 300});
+  std::mt19937 rng(8);
+  EXPECT_EQ(crossCheck(cone, field, field.coarseBounds(), 6000, rng), 6000);
+  std::uniform_real_distribution<double> u(-20, 20);
+  for (int i = 0; i < 500; ++i) {
+    const Vector3d p(u(rng), u(rng), 250 + u(rng));
+    const ClosestPointResult r = field.closest(p);
+    ASSERT_EQ(r.point, cone.vertices[0]) << p.transpose();
+    ASSERT_NEAR(r.distance, (p - cone.vertices[0]).norm(), 1e-12);
+    ASSERT_GE(r.triangle, 0);
+    ASSERT_EQ(cone.triangles[static_cast<std::size_t>(r.triangle)][0], 0);  // a side
+  }
+  // Without merging, each of the outer cells above the cone would list all 48 sides.
+  const Aabb outer = field.coarseBounds();
+  const double cells = (outer.size() / field.coarseCellMm()).prod();
+  std::cout << field.coarseCandidateCount() / cells << " candidates per outer cell\n";
+  EXPECT_LT(field.coarseCandidateCount(), 6 * cells);
 }
 
 TEST(MeshDistanceField, LShapeWithDegenerateTrianglesMatchesBruteForce) {

@@ -196,11 +196,12 @@ void pushChildren(const CollisionMesh::Impl& a, const CollisionMesh::Impl& b, in
   }
 }
 
-// The bounding-volume tree walk of FCL's MeshCollisionTraversalNodeOBBRSS (same box test, same
-// descent rule: split the larger volume), with our triangle test at the leaves. R, T place b's
-// frame in a's.
-bool treesTouch(const CollisionMesh::Impl& a, const CollisionMesh::Impl& b,
-                const Eigen::Matrix3d& R, const Vec3& T, std::vector<std::pair<int, int>>& stack) {
+// The bounding-volume tree walk both tests share: box pairs `apart` says are apart are skipped,
+// `leaf` gets the triangle pairs of the rest and ends the walk (true) when it finds what is
+// looked for.
+template <typename Apart, typename Leaf>
+bool walkTrees(const CollisionMesh::Impl& a, const CollisionMesh::Impl& b,
+               std::vector<std::pair<int, int>>& stack, Apart&& apart, Leaf&& leaf) {
   stack.clear();
   stack.emplace_back(0, 0);
   while (!stack.empty()) {
@@ -208,15 +209,30 @@ bool treesTouch(const CollisionMesh::Impl& a, const CollisionMesh::Impl& b,
     stack.pop_back();
     const fcl::BVNode<fcl::OBBRSSd>& na = a.bvh.getBV(ia);
     const fcl::BVNode<fcl::OBBRSSd>& nb = b.bvh.getBV(ib);
-    if (!fcl::overlap(R, T, na.bv, nb.bv)) continue;
+    if (apart(ia, ib, na, nb)) continue;
     if (na.isLeaf() && nb.isLeaf()) {
-      const PlacedPair pair(a, b, R, T, na.primitiveId(), nb.primitiveId());
-      if (trianglesTouch(pair.p, pair.degenerate_a, pair.q, pair.degenerate_b)) return true;
+      if (leaf(na.primitiveId(), nb.primitiveId())) return true;
       continue;
     }
     pushChildren(a, b, ia, ib, na, nb, stack);
   }
   return false;
+}
+
+// The bounding-volume tree walk of FCL's MeshCollisionTraversalNodeOBBRSS (same box test, same
+// descent rule: split the larger volume), with our triangle test at the leaves. R, T place b's
+// frame in a's.
+bool treesTouch(const CollisionMesh::Impl& a, const CollisionMesh::Impl& b,
+                const Eigen::Matrix3d& R, const Vec3& T, std::vector<std::pair<int, int>>& stack) {
+  return walkTrees(
+      a, b, stack,
+      [&](int, int, const fcl::BVNode<fcl::OBBRSSd>& na, const fcl::BVNode<fcl::OBBRSSd>& nb) {
+        return !fcl::overlap(R, T, na.bv, nb.bv);
+      },
+      [&](int ta, int tb) {
+        const PlacedPair pair(a, b, R, T, ta, tb);
+        return trianglesTouch(pair.p, pair.degenerate_a, pair.q, pair.degenerate_b);
+      });
 }
 
 // Triangle ta of a against triangle tb of b placed by R, T in a's frame.
@@ -251,31 +267,22 @@ bool treesWithin(const CollisionMesh::Impl& a, const CollisionMesh::Impl& b,
       witness->b < b.bvh.num_tris &&
       trianglePairWithin(a, b, R, T, witness->a, witness->b, distance))
     return true;
-  stack.clear();
-  stack.emplace_back(0, 0);
-  while (!stack.empty()) {
-    const auto [ia, ib] = stack.back();
-    stack.pop_back();
-    const fcl::BVNode<fcl::OBBRSSd>& na = a.bvh.getBV(ia);
-    const fcl::BVNode<fcl::OBBRSSd>& nb = b.bvh.getBV(ib);
-    if (boxesApart(na.bv.obb, nb.bv.obb, R, T, distance)) continue;
-    // A box grown by a distance comparable to its size holds far more than the points that
-    // near it; the swept-sphere distance is then worth its cost.
-    if (distance > 0.25 * std::min(a.node_size[static_cast<std::size_t>(ia)],
-                                   b.node_size[static_cast<std::size_t>(ib)]) &&
-        fcl::distance(R, T, na.bv, nb.bv) > distance)
-      continue;
-    if (na.isLeaf() && nb.isLeaf()) {
-      const int ta = na.primitiveId(), tb = nb.primitiveId();
-      if (trianglePairWithin(a, b, R, T, ta, tb, distance)) {
+  return walkTrees(
+      a, b, stack,
+      [&](int ia, int ib, const fcl::BVNode<fcl::OBBRSSd>& na,
+          const fcl::BVNode<fcl::OBBRSSd>& nb) {
+        if (boxesApart(na.bv.obb, nb.bv.obb, R, T, distance)) return true;
+        // A box grown by a distance comparable to its size holds far more than the points
+        // that near it; the swept-sphere distance is then worth its cost.
+        return distance > 0.25 * std::min(a.node_size[static_cast<std::size_t>(ia)],
+                                          b.node_size[static_cast<std::size_t>(ib)]) &&
+               fcl::distance(R, T, na.bv, nb.bv) > distance;
+      },
+      [&](int ta, int tb) {
+        if (!trianglePairWithin(a, b, R, T, ta, tb, distance)) return false;
         if (witness) *witness = {ta, tb};
         return true;
-      }
-      continue;
-    }
-    pushChildren(a, b, ia, ib, na, nb, stack);
-  }
-  return false;
+      });
 }
 
 }  // namespace

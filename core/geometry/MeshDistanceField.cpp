@@ -55,10 +55,11 @@ double coneSine(const Eigen::Vector3d& cs, double rs, const Eigen::Vector3d& c, 
 }
 
 // Which part of triangle (a, b, c) is closest to every point of the cube of half side h around
-// p: 0-2 the corners a, b, c, 3-5 the edges ab, bc, ca, 6 the face's interior, or -1 when
-// that varies over the cube. Each part's region is an intersection of half-spaces, so it
-// holds the cube when it holds the cube's extreme point for each; `margin` keeps points near a
-// region's border out, where closestPointOnTriangle's rounding may pick the neighbour.
+// p: 0-2 the corners a, b, c, 3-5 the edges ab, bc, ca, or -1 (the face, or a part that varies
+// over the cube; a face is never shared, and its direct distance saved nothing measurable). Each
+// part's region is an intersection of half-spaces, so it holds the cube when it holds the cube's
+// extreme point for each; `margin` keeps points near a region's border out, where
+// closestPointOnTriangle's rounding may pick the neighbour.
 int cubeFeature(const Eigen::Vector3d& p, double h, const Eigen::Vector3d& a,
                 const Eigen::Vector3d& b, const Eigen::Vector3d& c, double margin) {
   const Eigen::Vector3d v[3] = {a, b, c};
@@ -84,15 +85,7 @@ int cubeFeature(const Eigen::Vector3d& p, double h, const Eigen::Vector3d& a,
     if (out.dot(opposite - o) > 0.0) out = -out;
     if (above(edge, o) && above(-edge, e) && above(out, o)) return 3 + k;
   }
-  bool inside = true;
-  for (int k = 0; k < 3 && inside; ++k) {
-    const Eigen::Vector3d& o = v[k];
-    const Eigen::Vector3d edge = v[(k + 1) % 3] - o;
-    Eigen::Vector3d out = edge.cross(n);
-    if (out.dot(v[(k + 2) % 3] - o) > 0.0) out = -out;
-    inside = above(-out, o);
-  }
-  return inside ? 6 : -1;
+  return -1;
 }
 
 }  // namespace
@@ -273,9 +266,6 @@ double MeshDistanceField::candidateDistance2(const Candidate& candidate, const E
   const Eigen::Vector3d& o = *v[feature % 3];
   if (feature < 3) {
     q = o;
-  } else if (feature == 6) {
-    const Eigen::Vector3d n = (tri.b - tri.a).cross(tri.c - tri.a);
-    q = p - (n.dot(p - tri.a) / n.squaredNorm()) * n;
   } else {
     // The segment's interior point, as closestPointOnTriangle computes it for that edge.
     const Eigen::Vector3d& e = *v[(feature + 1) % 3];
@@ -544,7 +534,7 @@ void MeshDistanceField::dropSharedFeatures(const Eigen::Vector3d& c, double half
     const Triangle& t = triangles_[static_cast<std::size_t>(e.triangle)];
     const Eigen::Vector3d v[3] = {t.a, t.b, t.c};
     const int feature = cubeFeature(c, half_side, t.a, t.b, t.c, 1e-9 * (1.0 + e.distance));
-    if (feature < 0 || feature == 6) {
+    if (feature < 0) {
       kept.push_back(e);
       kept.back().feature = feature;
       continue;

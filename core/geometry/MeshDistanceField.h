@@ -115,8 +115,7 @@ class MeshDistanceField {
     float lower_bound;
     std::int16_t normal[3];  // n * kNormalScale
     // The triangle's part closest to every point of the cell (see cubeFeature): corner k
-    // (0-2), edge k to k + 1 (3-5), the face (6), or -1 when it varies and the full test is
-    // needed.
+    // (0-2), edge k to k + 1 (3-5), or -1 when it varies and the full test is needed.
     std::int16_t feature;
   };
   // A plane bound of one cell: every triangle t that can be closest in the cell satisfies

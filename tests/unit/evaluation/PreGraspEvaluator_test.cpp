@@ -12,6 +12,7 @@
 #include "core/io/HandLoader.h"
 #include "core/io/ObjectLoader.h"
 #include "core/parallel/ThreadPool.h"
+#include "support/JitteredStates.h"
 #include "support/TestPaths.h"
 
 namespace evograsp {
@@ -50,27 +51,11 @@ double bruteForceEnergy(const GraspProblem& p, const Eigen::Isometry3d& X_OH,
   return sum / static_cast<double>(p.hand().virtual_contacts.size());
 }
 
-// Near-object states and copies nudged by up to a few mm / degrees, so that about half of
-// them cross the surface: the regime where culling is most likely to be wrong.
-std::vector<double> straddlingStates(const GraspProblem& p, std::size_t base, std::size_t copies,
-                                     std::uint64_t seed) {
-  const std::vector<double> near = sampleNearStates(p, base, seed);
-  const auto n = static_cast<std::size_t>(p.space().size());
-  std::mt19937_64 rng(seed + 1);
-  std::normal_distribution<double> g(0.0, 1.0);
-  std::vector<double> out;
-  for (std::size_t i = 0; i < base; ++i)
-    for (std::size_t k = 0; k < copies; ++k) {
-      for (std::size_t v = 0; v < n; ++v) {
-        const double scale = v < 3 ? 1.5 : v < 6 ? 0.01 : 0.05;  // mm, rad, amplitude
-        out.push_back(near[i * n + v] + (k == 0 ? 0.0 : scale * g(rng)));
-      }
-    }
-  return out;
-}
-
 void crossCheck(const GraspProblem& p, std::size_t base, std::size_t copies) {
-  const std::vector<double> states = straddlingStates(p, base, copies, 42);
+  // Copies nudged by up to a few mm / degrees, so that about half of them cross the surface:
+  // the regime where culling is most likely to be wrong.
+  const std::vector<double> states =
+      test::jitteredNearStates(p, base, copies, 42, {1.5, 0.01, 0.05, false});
   const auto n = static_cast<std::size_t>(p.space().size());
   const std::size_t count = states.size() / n;
   EvaluationScratch scratch(p);

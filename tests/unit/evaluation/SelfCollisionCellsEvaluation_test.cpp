@@ -12,6 +12,7 @@
 #include "core/io/HandLoader.h"
 #include "core/io/ObjectLoader.h"
 #include "core/parallel/ThreadPool.h"
+#include "support/JitteredStates.h"
 #include "support/TestPaths.h"
 
 namespace evograsp {
@@ -56,31 +57,15 @@ void expectIdentical(const std::vector<Evaluation>& a, const std::vector<Evaluat
   EXPECT_LT(legal, a.size());
 }
 
-// Near-object states and copies with the amplitudes and the position nudged, so that both
-// self pairs and object contacts straddle touching.
-std::vector<double> nearStates(const GraspProblem& problem, std::size_t base, std::uint64_t seed) {
-  const std::vector<double> near = sampleNearStates(problem, base, seed);
-  const auto n = static_cast<std::size_t>(problem.space().size());
-  std::mt19937_64 rng(seed + 1);
-  std::normal_distribution<double> g(0.0, 1.0);
-  std::vector<double> out;
-  for (std::size_t i = 0; i < base; ++i)
-    for (int copy = 0; copy < 4; ++copy)
-      for (std::size_t v = 0; v < n; ++v) {
-        const double scale = v < 3 ? 1.0 : v < 6 ? 0.005 : 0.1;  // mm, rad, amplitude
-        const double x = near[i * n + v] + (copy == 0 ? 0.0 : scale * g(rng));
-        const VariableRange& r = problem.space().range(static_cast<int>(v));
-        out.push_back(v < 6 ? x : std::clamp(x, r.min, r.max));
-      }
-  return out;
-}
-
 TEST(SelfCollisionCellsEvaluation, SameResultsWithAndWithoutCells) {
   EVOGRASP_REQUIRE_SHARED_MODELS();
   const auto without = barrettGlass(false);
   const std::vector<double> uniform = sampleUniformStates(without->space(), 10000, 31);
   const std::vector<Evaluation> reference = evaluateAll(*without, uniform);
-  const std::vector<double> near = nearStates(*without, 1000, 32);
+  // Near-object states with three nudged copies each, so that both self pairs and object
+  // contacts straddle touching.
+  const std::vector<double> near =
+      test::jitteredNearStates(*without, 1000, 4, 32, {1.0, 0.005, 0.1, true});
   const std::vector<Evaluation> near_reference = evaluateAll(*without, near);
   // The default cells, and cells that split on first use (the deepest, most skipping ones).
   for (int visits : {-1, 0}) {

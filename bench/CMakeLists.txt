@@ -4,6 +4,8 @@ foreach(src ${EVOGRASP_BENCH_SOURCES})
   get_filename_component(name "${src}" NAME_WE)
   add_executable(${name} "${src}")
   target_link_libraries(${name} PRIVATE evograsp_core evograsp_warnings benchmark::benchmark)
+  # Header-only fixtures shared with the tests (support/*.h), no test library.
+  target_include_directories(${name} PRIVATE "${PROJECT_SOURCE_DIR}/tests")
   target_compile_definitions(${name} PRIVATE EVOGRASP_BENCH_SHARED_DIR="${EVOGRASP_SHARED_DIR}"
                              EVOGRASP_BENCH_RESOURCE_DIR="${EVOGRASP_RESOURCE_DIR}")
 endforeach()

@@ -20,6 +20,7 @@
 #include "core/io/HandLoader.h"
 #include "core/io/ObjectLoader.h"
 #include "core/planners/GeneticPlanner.h"
+#include "support/ThreeAmplitudeBarrett.h"
 
 namespace fs = std::filesystem;
 using namespace evograsp;
@@ -59,17 +60,7 @@ Workload& workload(const std::string& name, const fs::path& hand, const fs::path
     slot = std::make_unique<Workload>();
     HandModel model = io::loadHand(hand);
     GraspProblemOptions options;
-    if (amplitudes == 3) {  // spread, the two opposed fingers, the thumb
-      EigenGraspBasis basis = model.eigengrasps;
-      basis.vectors = Eigen::MatrixXd::Zero(3, 4);
-      basis.vectors(0, 0) = 1;
-      basis.vectors(1, 1) = basis.vectors(1, 2) = std::sqrt(0.5);
-      basis.vectors(2, 3) = 1;
-      basis.amplitude_min = Eigen::Vector3d::Constant(-4);
-      basis.amplitude_max = Eigen::Vector3d::Constant(4);
-      basis.eigenvalues = {0.5, 0.5, 0.5};
-      options.space = SearchSpace(model.X_HA, basis, model.dofMin(), model.dofMax());
-    }
+    if (amplitudes == 3) options.space = test::threeAmplitudeBarrettSpace(model);
     slot->problem =
         std::make_unique<GraspProblem>(std::move(model), io::loadObject(object), options);
     slot->uniform_amplitudes =

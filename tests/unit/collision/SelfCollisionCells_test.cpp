@@ -16,6 +16,7 @@
 #include "core/io/HandLoader.h"
 #include "core/io/ObjectLoader.h"
 #include "support/TestPaths.h"
+#include "support/ThreeAmplitudeBarrett.h"
 
 namespace evograsp {
 namespace {
@@ -35,16 +36,8 @@ std::unique_ptr<GraspProblem> barrettGlass(GraspProblemOptions options = splitAt
 
 // Barrett with three amplitudes: spread, the two opposed fingers, the thumb.
 GraspProblemOptions threeAmplitudeBarrett(const HandModel& hand) {
-  EigenGraspBasis basis = hand.eigengrasps;
-  basis.vectors = Eigen::MatrixXd::Zero(3, 4);
-  basis.vectors(0, 0) = 1;
-  basis.vectors(1, 1) = basis.vectors(1, 2) = std::sqrt(0.5);
-  basis.vectors(2, 3) = 1;
-  basis.amplitude_min = Eigen::Vector3d::Constant(-4);
-  basis.amplitude_max = Eigen::Vector3d::Constant(4);
-  basis.eigenvalues = {0.5, 0.5, 0.5};
   GraspProblemOptions options;
-  options.space = SearchSpace(hand.X_HA, basis, hand.dofMin(), hand.dofMax());
+  options.space = test::threeAmplitudeBarrettSpace(hand);
   options.self_cells_max_amplitudes = 3;  // not built for three by default
   return options;
 }

@@ -248,30 +248,33 @@ class Closer {
     }
   }
 
-  // The step the object allows: certified by the links' gap bounds when that is longer than an
-  // exact step of the fastest point, else that exact step. A link's bound carried over from
-  // earlier steps (less the distance it may have moved since) serves while it does not limit the
-  // certified step; only the link that limits gets a fresh, usually larger, bound, since
-  // computing one dominates the cost of a step near the surface.
+  // The step the object allows. Each moving link either is certified clear of the object for
+  // the whole step by its gap bound, or moves at most one exact step (exact_step_mm) and is
+  // checked at the step's end, which is what rules out tunnelling; the step is the longest that
+  // holds for every link. A link's bound carried over from earlier steps (less the distance it
+  // may have moved since) serves while it does not limit the step; only a link that would
+  // otherwise limit it to an exact step gets a fresh, usually larger, bound, since computing one
+  // dominates the cost of a step near the surface.
   double objectStep() {
     const HandCollisionModel& col = p_.collision();
-    const double fastest = *std::max_element(b_.link_speed.begin(), b_.link_speed.end());
-    const double exact = o_.exact_step_mm / std::max(fastest, 1e-12);
     std::fill(b_.fresh.begin(), b_.fresh.end(), false);
     for (;;) {
-      double safe = kInfinity;
+      double step = kInfinity;
       std::size_t limiting = links();
+      bool exact_limited = false;
       for (std::size_t l = 0; l < links(); ++l) {
         const double v = b_.link_speed[l];
         if (v <= 0 || !col.linkCollides(static_cast<int>(l))) continue;
-        const double t = (b_.bound[l] - 0.5 * o_.gap_mm) / v;
-        if (t < safe) {
-          safe = t;
+        const double certified = (b_.bound[l] - 0.5 * o_.gap_mm) / v;
+        const double exact = o_.exact_step_mm / v;
+        const double t = std::max(certified, exact);
+        if (t < step) {
+          step = t;
           limiting = l;
+          exact_limited = certified < exact;
         }
       }
-      if (safe > exact) return safe;  // the object cannot be reached
-      if (b_.fresh[limiting]) return exact;
+      if (limiting == links() || !exact_limited || b_.fresh[limiting]) return step;
       // Gaps beyond what a longest step can use need not be proven.
       const double enough = b_.link_speed[limiting] * o_.max_step_iterations + o_.gap_mm;
       b_.bound[limiting] =

@@ -57,7 +57,7 @@ nlohmann::json runQuality(const CommandLine& args) {
                            {"approach_made_contact", f.grasp.approach_made_contact},
                            {"wrench_count", f.quality.wrench_count}};
   std::string note = f.grasp.note;
-  if (objectMeshInverted(problem->object()))
+  if (problem->objectInverted())
     note += std::string(note.empty() ? "" : "; ") +
             "the object's mesh is inside out (faces point inward); contact normals were flipped";
   if (!f.quality.note.empty()) note += std::string(note.empty() ? "" : "; ") + f.quality.note;

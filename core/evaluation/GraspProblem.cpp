@@ -9,7 +9,8 @@ GraspProblem::GraspProblem(HandModel hand, ObjectModel object, GraspProblemOptio
       object_(std::move(object)),
       space_(options.space ? *options.space : SearchSpace::forHand(hand_)),
       field_(std::make_unique<MeshDistanceField>(object_.mesh, options.distance_field)),
-      collision_(std::make_unique<HandCollisionModel>(hand_, object_.mesh, options.collision)) {
+      collision_(std::make_unique<HandCollisionModel>(hand_, object_.mesh, options.collision)),
+      object_inverted_(signedVolume(object_.mesh) < 0) {
   gap_bounds_.reserve(hand_.links.size());
   for (const Link& link : hand_.links) gap_bounds_.emplace_back(link.mesh);
   const int max_amplitudes =

@@ -50,6 +50,10 @@ class GraspProblem {
   // The self pairs proven apart per cell of the amplitude box, for postures made by the space
   // (evaluateState); null when the space has too many amplitudes or the hand no self pairs.
   const SelfCollisionCells* selfCollisionCells() const { return self_cells_.get(); }
+  // True when the object's triangles face inward (negative signed volume): contact normals taken
+  // from its faces must be flipped, or ε would change sign. Found once here: the contact search
+  // asks for every final grasp, and the sum over a large mesh is not free.
+  bool objectInverted() const { return object_inverted_; }
 
  private:
   HandModel hand_;
@@ -59,6 +63,7 @@ class GraspProblem {
   std::unique_ptr<const HandCollisionModel> collision_;
   std::vector<LinkGapBound> gap_bounds_;
   std::unique_ptr<const SelfCollisionCells> self_cells_;
+  bool object_inverted_ = false;
 };
 
 }  // namespace evograsp

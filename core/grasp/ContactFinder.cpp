@@ -123,10 +123,6 @@ double closestPointsTriangles(const Eigen::Vector3d& a0, const Eigen::Vector3d& 
   return best;
 }
 
-bool objectMeshInverted(const ObjectModel& object) {
-  return signedVolume(object.mesh) < 0;
-}
-
 std::vector<GraspContact> findContacts(const GraspProblem& problem, const Eigen::Isometry3d& X_OH,
                                        const std::vector<Eigen::Isometry3d>& X_HL,
                                        const ContactFinderOptions& options,
@@ -135,7 +131,7 @@ std::vector<GraspContact> findContacts(const GraspProblem& problem, const Eigen:
   const HandCollisionModel& col = problem.collision();
   const TriangleBins& bins = col.objectBins();
   const MeshDistanceField& field = problem.distanceField();
-  const double orientation = objectMeshInverted(problem.object()) ? -1.0 : 1.0;
+  const double orientation = problem.objectInverted() ? -1.0 : 1.0;
   const double thr = options.threshold_mm;
   std::vector<GraspContact> contacts;
   ContactBuffers& b = contactBuffers();

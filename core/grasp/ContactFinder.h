@@ -29,15 +29,11 @@ struct ContactFinderOptions {
 // coincide), pointing into the object; a candidate within 3 mm on both bodies of a closer one is
 // dropped; candidates of one link sharing a normal are reduced to the corners of their
 // convex hull. Friction from the two materials. Normals are oriented with the object's mesh
-// orientation, corrected when the mesh is inside out (see objectMeshInverted).
+// orientation, corrected when the mesh is inside out (GraspProblem::objectInverted).
 std::vector<GraspContact> findContacts(const GraspProblem& problem, const Eigen::Isometry3d& X_OH,
                                        const std::vector<Eigen::Isometry3d>& X_HL,
                                        const ContactFinderOptions& options,
                                        const FrictionTable& friction = {});
-
-// True when the object's triangles face inward (negative signed volume): contact normals taken
-// from its faces must be flipped, or ε would change sign.
-bool objectMeshInverted(const ObjectModel& object);
 
 // Exact closest points between two triangles; returns the distance.
 double closestPointsTriangles(const Eigen::Vector3d& a0, const Eigen::Vector3d& a1,

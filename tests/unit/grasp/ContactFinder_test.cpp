@@ -135,5 +135,29 @@ TEST(ContactFinder, NothingWithinTheThresholdGivesNoContact) {
   EXPECT_FALSE(contactsAt(p, 60.15).empty());
 }
 
+TEST(ContactFinder, AnInsideOutObjectKeepsItsNormalsPointingIn) {
+  // Touching (gap 0, where the normal is the object's face normal) and 0.05 mm above (the normal
+  // joins the closest points): the same contacts on the slab and on its copy with every triangle
+  // wound the other way, normals into the object both times.
+  const TriangleMesh slab = gridSlab(60, 60);
+  TriangleMesh inside_out = slab;
+  for (Eigen::Vector3i& t : inside_out.triangles) std::swap(t[1], t[2]);
+  const GraspProblem p(palmOnly(sphere(60, 120, 240)), objectFrom(slab));
+  const GraspProblem q(palmOnly(sphere(60, 120, 240)), objectFrom(inside_out));
+  EXPECT_FALSE(p.objectInverted());
+  EXPECT_TRUE(q.objectInverted());
+  for (const double height : {60.0, 60.05}) {
+    const auto a = contactsAt(p, height);
+    const auto b = contactsAt(q, height);
+    ASSERT_FALSE(a.empty()) << height;
+    ASSERT_EQ(a.size(), b.size()) << height;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      EXPECT_NEAR(a[i].normal_O.z(), -1.0, 1e-6) << height;
+      EXPECT_NEAR(b[i].normal_O.z(), -1.0, 1e-6) << height;
+      EXPECT_NEAR((a[i].point_O - b[i].point_O).norm(), 0.0, 1e-9) << height;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace evograsp

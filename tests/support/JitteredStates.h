@@ -33,10 +33,14 @@ inline std::vector<double> jitteredNearStates(const GraspProblem& problem, std::
   for (std::size_t i = 0; i < base; ++i)
     for (std::size_t k = 0; k < copies; ++k)
       for (std::size_t v = 0; v < n; ++v) {
-        const double scale = v < 3 ? jitter.mm : v < 6 ? jitter.rad : jitter.amplitude;
+        const auto var = static_cast<int>(v);
+        const bool amplitude = var >= SearchSpace::kFirstAmplitude;
+        const double scale = var < SearchSpace::kTheta ? jitter.mm
+                             : amplitude               ? jitter.amplitude
+                                                       : jitter.rad;
         const double x = near[i * n + v] + (k == 0 ? 0.0 : scale * g(rng));
-        const VariableRange& r = problem.space().range(static_cast<int>(v));
-        out.push_back(v >= 6 && jitter.clamp_amplitudes ? std::clamp(x, r.min, r.max) : x);
+        const VariableRange& r = problem.space().range(var);
+        out.push_back(amplitude && jitter.clamp_amplitudes ? std::clamp(x, r.min, r.max) : x);
       }
   return out;
 }

@@ -56,6 +56,7 @@ nlohmann::json sessionJson(const Session& s, const SearchSpace& space) {
   out["evaluations"] = r.evaluations;
   out["illegal_repeats"] = r.illegal_repeats;
   out["capped_repeats"] = r.capped_repeats;
+  out["parent_copies"] = r.parent_copies;
   out["generations"] = r.generations;
   out["seconds"] = r.seconds;
   out["stop_reason"] = toString(r.stop_reason);
@@ -84,6 +85,7 @@ Session sessionFromJson(const nlohmann::json& j) {
       r.evaluations = j.value("evaluations", 0L);
       r.illegal_repeats = j.value("illegal_repeats", 0L);
       r.capped_repeats = j.value("capped_repeats", 0L);
+      r.parent_copies = j.value("parent_copies", 0L);
       r.generations = j.value("generations", 0L);
       r.seconds = j.value("seconds", 0.0);
       for (const auto& b : j.at("best")) {

@@ -193,6 +193,7 @@ nlohmann::json runPlan(const CommandLine& args) {
       {"evaluations", result.evaluations},
       {"illegal_repeats", result.illegal_repeats},
       {"capped_repeats", result.capped_repeats},
+      {"parent_copies", result.parent_copies},
       {"generations", result.generations},
       {"seconds", result.seconds},
       {"stop_reason", toString(result.stop_reason)},

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstring>
 
 #include "core/Errors.h"
 #include "core/parallel/ThreadPool.h"
@@ -73,6 +74,7 @@ PlanResult GeneticPlanner::run(std::uint64_t seed, PlanObserver* observer, const
   std::vector<double> child_energies(static_cast<std::size_t>(n));
   std::vector<long> repeats(static_cast<std::size_t>(total), 0);
   std::vector<char> capped(static_cast<std::size_t>(total), 0);
+  std::vector<char> copies(static_cast<std::size_t>(n), 0);
   std::atomic<bool> aborted{false};
 
   const auto outOfTime = [&] {
@@ -177,6 +179,7 @@ PlanResult GeneticPlanner::run(std::uint64_t seed, PlanObserver* observer, const
     tournamentSelectionWithoutReplacement(energies, P.tournament_size, selection_rng, mating_pool);
     std::fill(repeats.begin(), repeats.end(), 0);
     std::fill(capped.begin(), capped.end(), 0);
+    std::fill(copies.begin(), copies.end(), 0);
 
     const auto pairs = static_cast<std::size_t>(n / 2);
     pool.parallelFor(
@@ -205,6 +208,14 @@ PlanResult GeneticPlanner::run(std::uint64_t seed, PlanObserver* observer, const
                   if (rng.flip(P.mutation_probability))
                     gene = gaussianMutationGene(gene, r.min, r.max, P.k_sigma, P.mutation, rng);
                   child[k] = gene;
+                }
+                // Neither operator fired, or BLX-α of two equal parents returned the parent: the
+                // child is its parent, whose (legal) energy the deterministic objective would
+                // only compute again. A converged population breeds many such children.
+                if (std::memcmp(child, parents[c], d * sizeof(double)) == 0) {
+                  child_energies[slot] = parent_energy[c];
+                  ++copies[slot];
+                  break;
                 }
                 const Evaluation ev = objective_.evaluate(child, w);
                 if (ev.legal) {
@@ -236,6 +247,7 @@ PlanResult GeneticPlanner::run(std::uint64_t seed, PlanObserver* observer, const
       break;
     }
     for (char c : capped) result.capped_repeats += c;
+    for (char c : copies) result.parent_copies += c;
     result.evaluations += n;
 
     // Survivors: the children, then the two best of {old elitists, children}.

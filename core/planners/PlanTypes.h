@@ -107,6 +107,9 @@ struct PlanResult {
   long evaluations = 0;
   long illegal_repeats = 0;  // illegal candidates that were dropped and redrawn
   long capped_repeats = 0;   // children given up on after too many illegal redraws
+  // GA children identical to their parent, which take its energy instead of evaluating again;
+  // they count among `evaluations`, as the thesis counts every child as evaluated.
+  long parent_copies = 0;
   double seconds = 0.0;
   StopReason stop_reason = StopReason::Generations;
   std::vector<ScoredState> best;

@@ -33,7 +33,8 @@ class BowlObjective final : public Objective {
   Evaluation evaluate(const double* s, int) override {
     calls_.fetch_add(1, std::memory_order_relaxed);
     if (delay_us_ > 0) {
-      const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double, std::micro>(delay_us_);
+      const auto until =
+          std::chrono::steady_clock::now() + std::chrono::duration<double, std::micro>(delay_us_);
       while (std::chrono::steady_clock::now() < until) {
       }
     }
@@ -64,12 +65,14 @@ class Recorder final : public PlanObserver {
       const double worst_elite = std::max(s.energies[static_cast<std::size_t>(s.elitists[0])],
                                           s.energies[static_cast<std::size_t>(s.elitists[1])]);
       for (std::size_t i = 0; i + 2 < s.energies.size(); ++i)
-        elitists_ok &= worst_elite <= s.energies[i] || s.energies[static_cast<std::size_t>(s.elitists[0])] <= s.energies[i];
+        elitists_ok &= worst_elite <= s.energies[i] ||
+                       s.energies[static_cast<std::size_t>(s.elitists[0])] <= s.energies[i];
       elitists_ok &= s.energies[static_cast<std::size_t>(s.elitists[0])] == s.best_energy;
     }
     if (objective_)
       for (std::size_t i = 0; i < s.energies.size(); ++i)
-        all_legal &= objective_->legal(s.population.data() + i * static_cast<std::size_t>(s.dimension));
+        all_legal &=
+            objective_->legal(s.population.data() + i * static_cast<std::size_t>(s.dimension));
     ++count;
   }
   std::vector<double> best;
@@ -127,8 +130,37 @@ TEST(GeneticPlanner, SameSeedSameResultAtOneAndTwoThreads) {
   }
   EXPECT_EQ(runs[1].illegal_repeats, runs[2].illegal_repeats);
   EXPECT_EQ(runs[1].curves.online, runs[2].curves.online);
-  const PlanResult other = GeneticPlanner(space, objective, GeneticParameters{}, generations(60), 100.0).run(18);
+  const PlanResult other =
+      GeneticPlanner(space, objective, GeneticParameters{}, generations(60), 100.0).run(18);
   EXPECT_NE(other.best.front().energy, runs[1].best.front().energy);
+}
+
+// A child that is bit for bit its parent takes the parent's energy: the objective is a function
+// of the state, so evaluating it again could only give the same number. Every other child, and
+// every illegal draw, is a call.
+TEST(GeneticPlanner, ChildrenIdenticalToTheirParentAreNotEvaluatedAgain) {
+  const SearchSpace space = syntheticSpace();
+  {
+    BowlObjective objective(space);
+    GeneticParameters p;
+    p.crossover_probability = 0;
+    p.mutation_probability = 0;
+    const PlanResult r = GeneticPlanner(space, objective, p, generations(50), 100.0).run(5);
+    EXPECT_EQ(r.evaluations, 102 + 50 * 100);
+    EXPECT_EQ(r.parent_copies, 50 * 100);
+    EXPECT_EQ(objective.calls(), 102 + r.illegal_repeats);  // the initial population only
+  }
+  {
+    BowlObjective objective(space);
+    const PlanResult r =
+        GeneticPlanner(space, objective, GeneticParameters{}, generations(200), 100.0).run(5);
+    // With p_c = 0.8 and p_m = 0.1 on 8 genes, 0.2 * 0.9^8 = 8.6 % of children copy their
+    // parent outright, and BLX-α of two equal parents adds more once the population converges.
+    EXPECT_GT(r.parent_copies, 200 * 100 * 0.086 * 0.8);
+    EXPECT_LT(r.parent_copies, 200 * 100 / 2);
+    EXPECT_EQ(objective.calls(),
+              r.evaluations - r.parent_copies - r.capped_repeats + r.illegal_repeats);
+  }
 }
 
 TEST(GeneticPlanner, EvaluationBudgetIsHonoured) {
@@ -160,7 +192,8 @@ TEST(GeneticPlanner, TimeLimitAndStopRequestKeepResults) {
   });
   const auto start = std::chrono::steady_clock::now();
   const PlanResult stopped =
-      GeneticPlanner(space, slow, GeneticParameters{}, generations(100000), 100.0).run(1, nullptr, &stop);
+      GeneticPlanner(space, slow, GeneticParameters{}, generations(100000), 100.0)
+          .run(1, nullptr, &stop);
   const double after_request =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() - 0.2;
   stopper.join();
@@ -222,12 +255,14 @@ TEST(AnnealingPlanner, RunsGraspItsStepBudgetAndImproves) {
   BowlObjective objective(space);
   Recorder recorder;
   const PlanResult r =
-      AnnealingPlanner(space, objective, AnnealingParameters{}, Termination{}, 100.0).run(2, &recorder);
+      AnnealingPlanner(space, objective, AnnealingParameters{}, Termination{}, 100.0)
+          .run(2, &recorder);
   EXPECT_EQ(r.generations, 40000);  // 70,000 − K0 = 30,000
   EXPECT_EQ(r.evaluations, 40000);
   EXPECT_EQ(r.stop_reason, StopReason::Steps);
   EXPECT_LT(r.best.front().energy, 5.0);
-  for (std::size_t i = 1; i < recorder.best.size(); ++i) ASSERT_LE(recorder.best[i], recorder.best[i - 1]);
+  for (std::size_t i = 1; i < recorder.best.size(); ++i)
+    ASSERT_LE(recorder.best[i], recorder.best[i - 1]);
   for (const ScoredState& s : r.best)
     for (int k = 0; k < space.size(); ++k) {
       ASSERT_GE(s.state[static_cast<std::size_t>(k)], space.range(k).min);

@@ -743,17 +743,26 @@ void MeshDistanceField::trianglesNear(const Eigen::Vector3d& p_O, double radius,
 }
 
 void MeshDistanceField::prefetch(const Eigen::Vector3d& p_O, int stage) const {
+  // The grid closest() will search: far points (a hand well away from the object) are answered
+  // by the middle or outer grid, whose lists miss the cache just as the fine grid's do.
   std::size_t cell = 0;
-  if (!fine_.locate(p_O, cell)) return;
+  const Grid* grid = &fine_;
+  if (!fine_.locate(p_O, cell)) {
+    grid = &mid_;
+    if (!mid_.locate(p_O, cell)) {
+      grid = &coarse_;
+      if (!coarse_.locate(p_O, cell)) return;
+    }
+  }
   if (stage == 0) {
-    __builtin_prefetch(fine_.offsets.data() + cell);
+    __builtin_prefetch(grid->offsets.data() + cell);
     return;
   }
-  const Candidate* first = fine_.candidates.data() + fine_.offsets[cell];
+  if (grid->offsets[cell + 1] == grid->offsets[cell]) return;
+  const Candidate* first = grid->candidates.data() + grid->offsets[cell];
   __builtin_prefetch(first);
   __builtin_prefetch(first + 4);
-  if (fine_.offsets[cell + 1] > fine_.offsets[cell])
-    __builtin_prefetch(&triangles_[static_cast<std::size_t>(first->triangle)]);
+  __builtin_prefetch(&triangles_[static_cast<std::size_t>(first->triangle)]);
 }
 
 ClosestPointResult MeshDistanceField::closest(const Eigen::Vector3d& p_O) const {

@@ -742,23 +742,32 @@ void MeshDistanceField::trianglesNear(const Eigen::Vector3d& p_O, double radius,
   }
 }
 
+const MeshDistanceField::Grid* MeshDistanceField::answeringGrid(const Eigen::Vector3d& p,
+                                                                std::size_t& cell) const {
+  if (fine_.locate(p, cell)) return &fine_;
+  // Cells of the middle grid inside the fine one are empty; only points on the fine grid's
+  // upper faces can land in them, and those go on to the outer grid.
+  if (mid_.locate(p, cell) && mid_.offsets[cell + 1] > mid_.offsets[cell]) return &mid_;
+  if (coarse_.locate(p, cell) && coarse_.offsets[cell + 1] > coarse_.offsets[cell]) return &coarse_;
+  return nullptr;
+}
+
 void MeshDistanceField::prefetch(const Eigen::Vector3d& p_O, int stage) const {
-  // The grid closest() will search: far points (a hand well away from the object) are answered
-  // by the middle or outer grid, whose lists miss the cache just as the fine grid's do.
+  // Far points (a hand well away from the object) are answered by the middle or outer grid,
+  // whose lists miss the cache just as the fine grid's do.
   std::size_t cell = 0;
-  const Grid* grid = &fine_;
-  if (!fine_.locate(p_O, cell)) {
-    grid = &mid_;
-    if (!mid_.locate(p_O, cell)) {
-      grid = &coarse_;
-      if (!coarse_.locate(p_O, cell)) return;
-    }
-  }
   if (stage == 0) {
-    __builtin_prefetch(grid->offsets.data() + cell);
+    // Which grid answers depends on the offsets this stage is to fetch, so take the first grid
+    // holding the point.
+    const Grid* grid = fine_.locate(p_O, cell)     ? &fine_
+                       : mid_.locate(p_O, cell)    ? &mid_
+                       : coarse_.locate(p_O, cell) ? &coarse_
+                                                   : nullptr;
+    if (grid) __builtin_prefetch(grid->offsets.data() + cell);
     return;
   }
-  if (grid->offsets[cell + 1] == grid->offsets[cell]) return;
+  const Grid* grid = answeringGrid(p_O, cell);
+  if (!grid || grid->offsets[cell + 1] == grid->offsets[cell]) return;
   const Candidate* first = grid->candidates.data() + grid->offsets[cell];
   __builtin_prefetch(first);
   __builtin_prefetch(first + 4);
@@ -767,13 +776,7 @@ void MeshDistanceField::prefetch(const Eigen::Vector3d& p_O, int stage) const {
 
 ClosestPointResult MeshDistanceField::closest(const Eigen::Vector3d& p_O) const {
   std::size_t cell = 0;
-  if (fine_.locate(p_O, cell)) return queryGrid(fine_, cell, p_O);
-  // Cells of the middle grid inside the fine one are empty; only points on the fine grid's
-  // upper faces can land in them, and those go on to the outer grid.
-  if (mid_.locate(p_O, cell) && mid_.offsets[cell + 1] > mid_.offsets[cell])
-    return queryGrid(mid_, cell, p_O);
-  if (coarse_.locate(p_O, cell) && coarse_.offsets[cell + 1] > coarse_.offsets[cell])
-    return queryGrid(coarse_, cell, p_O);
+  if (const Grid* grid = answeringGrid(p_O, cell)) return queryGrid(*grid, cell, p_O);
   if (!p_O.allFinite()) throw InvalidArgument("MeshDistanceField: non-finite query point");
   double best2 = std::numeric_limits<double>::infinity();
   int best = -1;

@@ -245,6 +245,9 @@ class MeshDistanceField {
   // Every triangle within distance `radius` of p, with its distance.
   void bvhWithin(const Eigen::Vector3d& p, double radius, std::vector<Near>& out) const;
   ClosestPointResult queryGrid(const Grid& grid, std::size_t cell, const Eigen::Vector3d& p) const;
+  // The grid whose list closest(p) searches, with its cell; null when the tree answers. Reads the
+  // middle and outer grids' offsets.
+  const Grid* answeringGrid(const Eigen::Vector3d& p, std::size_t& cell) const;
 
   std::vector<Triangle> triangles_;
   std::vector<Aabb> triangle_boxes_;

@@ -73,8 +73,9 @@ PlanResult GeneticPlanner::run(std::uint64_t seed, PlanObserver* observer, const
   std::vector<double> children(static_cast<std::size_t>(n) * d);
   std::vector<double> child_energies(static_cast<std::size_t>(n));
   std::vector<long> repeats(static_cast<std::size_t>(total), 0);
-  std::vector<char> capped(static_cast<std::size_t>(total), 0);
-  std::vector<char> copies(static_cast<std::size_t>(n), 0);
+  // How each child of a generation came about; counted into the result once it is complete.
+  enum class ChildOrigin : char { Evaluated, ParentCopy, Capped };
+  std::vector<ChildOrigin> origins(static_cast<std::size_t>(n), ChildOrigin::Evaluated);
   std::atomic<bool> aborted{false};
 
   const auto outOfTime = [&] {
@@ -178,8 +179,7 @@ PlanResult GeneticPlanner::run(std::uint64_t seed, PlanObserver* observer, const
     ++generation;
     tournamentSelectionWithoutReplacement(energies, P.tournament_size, selection_rng, mating_pool);
     std::fill(repeats.begin(), repeats.end(), 0);
-    std::fill(capped.begin(), capped.end(), 0);
-    std::fill(copies.begin(), copies.end(), 0);
+    std::fill(origins.begin(), origins.end(), ChildOrigin::Evaluated);
 
     const auto pairs = static_cast<std::size_t>(n / 2);
     pool.parallelFor(
@@ -214,7 +214,7 @@ PlanResult GeneticPlanner::run(std::uint64_t seed, PlanObserver* observer, const
                 // only compute again. A converged population breeds many such children.
                 if (std::memcmp(child, parents[c], d * sizeof(double)) == 0) {
                   child_energies[slot] = parent_energy[c];
-                  ++copies[slot];
+                  origins[slot] = ChildOrigin::ParentCopy;
                   break;
                 }
                 const Evaluation ev = objective_.evaluate(child, w);
@@ -227,7 +227,7 @@ PlanResult GeneticPlanner::run(std::uint64_t seed, PlanObserver* observer, const
                   // Said in the result rather than looping on: the child is its parent again.
                   std::copy(parents[c], parents[c] + dim, child);
                   child_energies[slot] = parent_energy[c];
-                  capped[slot] = 1;
+                  origins[slot] = ChildOrigin::Capped;
                   break;
                 }
                 if ((attempts & 15) == 0 && outOfTime()) {
@@ -246,8 +246,10 @@ PlanResult GeneticPlanner::run(std::uint64_t seed, PlanObserver* observer, const
       --generation;
       break;
     }
-    for (char c : capped) result.capped_repeats += c;
-    for (char c : copies) result.parent_copies += c;
+    for (ChildOrigin o : origins) {
+      result.capped_repeats += o == ChildOrigin::Capped;
+      result.parent_copies += o == ChildOrigin::ParentCopy;
+    }
     result.evaluations += n;
 
     // Survivors: the children, then the two best of {old elitists, children}.

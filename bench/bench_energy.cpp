@@ -41,8 +41,11 @@ Workload& workload(const fs::path& hand, const fs::path& object) {
   return *slot;
 }
 
+// `repeat` > 1 evaluates each state that many times in a row (one thread only). The rate then
+// shows the evaluation with its data in cache: the difference to repeat = 1 is the time spent
+// waiting for memory, which near contact is most of it.
 void run(benchmark::State& bench, const fs::path& hand, const fs::path& object, bool near,
-         int threads) {
+         int threads, int repeat = 1) {
   Workload& w = workload(hand, object);
   const GraspProblem& problem = *w.problem;
   const std::vector<double>& states = near ? w.near : w.uniform;
@@ -54,7 +57,8 @@ void run(benchmark::State& bench, const fs::path& hand, const fs::path& object, 
     EvaluationScratch scratch(problem);
     std::size_t i = 0;
     for (auto _ : bench) {
-      const Evaluation e = evaluateState(problem, states.data() + (i % count) * stride, scratch);
+      const std::size_t k = (i / static_cast<std::size_t>(repeat)) % count;
+      const Evaluation e = evaluateState(problem, states.data() + k * stride, scratch);
       legal += e.legal;
       if (e.legal) checksum += e.energy;
       ++i;
@@ -92,7 +96,8 @@ void registerAll() {
   } else {
     std::cerr << "GraspIt! models not found beside the checkout; benchmarking built-ins only\n";
   }
-  const std::vector<fs::path> own = {resources / "objects/glass.xml", resources / "objects/mug.xml"};
+  const std::vector<fs::path> own = {resources / "objects/glass.xml",
+                                     resources / "objects/mug.xml"};
   cases.push_back({{"barrett", resources / "hands/barrett/barrett.xml"}, own});
   cases.push_back({{"human", resources / "hands/human/human.xml"}, own});
 
@@ -102,12 +107,23 @@ void registerAll() {
       for (bool near : {false, true})
         for (int threads : all > 1 ? std::vector<int>{1, all} : std::vector<int>{1}) {
           const std::string name = "Energy/" + hand.name + "/" + object.stem().string() + "/" +
-                                   (near ? "near" : "uniform") + "/threads:" +
-                                   std::to_string(threads);
-          benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State& s) {
-            run(s, hand.file, object, near, threads);
-          })->UseRealTime()->MinTime(threads == 1 ? 1.0 : 2.0);
+                                   (near ? "near" : "uniform") +
+                                   "/threads:" + std::to_string(threads);
+          benchmark::RegisterBenchmark(
+              name.c_str(), [=](benchmark::State& s) { run(s, hand.file, object, near, threads); })
+              ->UseRealTime()
+              ->MinTime(threads == 1 ? 1.0 : 2.0);
         }
+  // The cache-warm counterpart of the near rates, for the hands the targets name.
+  for (const auto& [hand, objects] : cases) {
+    if (hand.name != "Barrett" && hand.name != "HumanHand20DOF") continue;
+    const fs::path& glass = objects.front();
+    const std::string name = "Energy/" + hand.name + "/glass/near_repeat8/threads:1";
+    benchmark::RegisterBenchmark(name.c_str(),
+                                 [=](benchmark::State& s) { run(s, hand.file, glass, true, 1, 8); })
+        ->UseRealTime()
+        ->MinTime(1.0);
+  }
 }
 
 }  // namespace

@@ -41,23 +41,27 @@ Workload& workload(const fs::path& hand, const fs::path& object) {
   return *slot;
 }
 
-// `repeat` > 1 evaluates each state that many times in a row (one thread only). The rate then
-// shows the evaluation with its data in cache: the difference to repeat = 1 is the time spent
+// `block` > 0 (one thread only) cycles through `block` consecutive states 32 times before moving
+// on to the next `block`: few enough that what their evaluations read stays in the core's 1 MB
+// L2. Every state is still evaluated as often, and each evaluation is of another state than the
+// one before, so the work is the same as in the full cycle; the difference is the time spent
 // waiting for memory, which near contact is most of it.
 void run(benchmark::State& bench, const fs::path& hand, const fs::path& object, bool near,
-         int threads, int repeat = 1) {
+         int threads, std::size_t block = 0) {
   Workload& w = workload(hand, object);
   const GraspProblem& problem = *w.problem;
   const std::vector<double>& states = near ? w.near : w.uniform;
   const auto stride = static_cast<std::size_t>(problem.space().size());
   const std::size_t count = states.size() / stride;
+  constexpr std::size_t kPasses = 32;
   std::size_t legal = 0, evaluated = 0;
   double checksum = 0;
   if (threads == 1) {
     EvaluationScratch scratch(problem);
     std::size_t i = 0;
     for (auto _ : bench) {
-      const std::size_t k = (i / static_cast<std::size_t>(repeat)) % count;
+      const std::size_t k =
+          block > 0 ? (i / (kPasses * block) * block + i % block) % count : i % count;
       const Evaluation e = evaluateState(problem, states.data() + k * stride, scratch);
       legal += e.legal;
       if (e.legal) checksum += e.energy;
@@ -118,9 +122,9 @@ void registerAll() {
   for (const auto& [hand, objects] : cases) {
     if (hand.name != "Barrett" && hand.name != "HumanHand20DOF") continue;
     const fs::path& glass = objects.front();
-    const std::string name = "Energy/" + hand.name + "/glass/near_repeat8/threads:1";
-    benchmark::RegisterBenchmark(name.c_str(),
-                                 [=](benchmark::State& s) { run(s, hand.file, glass, true, 1, 8); })
+    const std::string name = "Energy/" + hand.name + "/glass/near_blocks16/threads:1";
+    benchmark::RegisterBenchmark(
+        name.c_str(), [=](benchmark::State& s) { run(s, hand.file, glass, true, 1, 16); })
         ->UseRealTime()
         ->MinTime(1.0);
   }

@@ -1,5 +1,6 @@
 // Evaluations per second of the planner's inner loop (pose + FK + legality + Q_pre), for
-// uniform random states and for legal states touching the object, on one thread and on all.
+// uniform random states and for legal states touching the object, on one thread and on all;
+// near_blocks16 repeats the near rate with the data in cache (see docs/evaluation-speed.md).
 // GraspIt!'s own rates on this machine are in graspit-results/throughput.json.
 //
 //   bench_energy [--benchmark_filter=Barrett/glass]
@@ -121,7 +122,8 @@ void registerAll() {
   // The cache-warm counterpart of the near rates, for the hands the targets name.
   for (const auto& [hand, objects] : cases) {
     if (hand.name != "Barrett" && hand.name != "HumanHand20DOF") continue;
-    const fs::path& glass = objects.front();
+    const fs::path glass = objects.front();
+    if (glass.stem() != "glass") continue;
     const std::string name = "Energy/" + hand.name + "/glass/near_blocks16/threads:1";
     benchmark::RegisterBenchmark(
         name.c_str(), [=](benchmark::State& s) { run(s, hand.file, glass, true, 1, 16); })

@@ -3,6 +3,7 @@
 #include <fstream>
 
 #include "core/Errors.h"
+#include "core/planners/PlanResultJson.h"
 
 namespace evograsp::ui {
 
@@ -53,13 +54,7 @@ nlohmann::json sessionJson(const Session& s, const SearchSpace& space) {
     }
     best.push_back(entry);
   }
-  out["evaluations"] = r.evaluations;
-  out["illegal_repeats"] = r.illegal_repeats;
-  out["capped_repeats"] = r.capped_repeats;
-  out["parent_copies"] = r.parent_copies;
-  out["generations"] = r.generations;
-  out["seconds"] = r.seconds;
-  out["stop_reason"] = toString(r.stop_reason);
+  writePlanCounters(r, out);
   out["best_energy"] = r.best.empty() ? nlohmann::json() : number(r.best.front().energy);
   out["best"] = best;
   out["curves"] = curvesJson(r.curves);
@@ -82,12 +77,7 @@ Session sessionFromJson(const nlohmann::json& j) {
       PlanResult r;
       r.planner = j.value("planner", std::string("ga"));
       r.seed = seed;
-      r.evaluations = j.value("evaluations", 0L);
-      r.illegal_repeats = j.value("illegal_repeats", 0L);
-      r.capped_repeats = j.value("capped_repeats", 0L);
-      r.parent_copies = j.value("parent_copies", 0L);
-      r.generations = j.value("generations", 0L);
-      r.seconds = j.value("seconds", 0.0);
+      readPlanCounters(j, r);
       for (const auto& b : j.at("best")) {
         ScoredState e;
         e.energy = numberOr(b.at("energy"), std::numeric_limits<double>::infinity());

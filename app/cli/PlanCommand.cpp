@@ -10,6 +10,7 @@
 #include "core/planners/AnnealingPlanner.h"
 #include "core/planners/GeneticPlanner.h"
 #include "core/planners/ParameterJson.h"
+#include "core/planners/PlanResultJson.h"
 #include "core/planners/RandomPlanner.h"
 
 namespace evograsp::cli {
@@ -190,17 +191,11 @@ nlohmann::json runPlan(const CommandLine& args) {
       {"object", problem->object().name},
       {"parameters", parameters},
       {"seed", result.seed},
-      {"evaluations", result.evaluations},
-      {"illegal_repeats", result.illegal_repeats},
-      {"capped_repeats", result.capped_repeats},
-      {"parent_copies", result.parent_copies},
-      {"generations", result.generations},
-      {"seconds", result.seconds},
-      {"stop_reason", toString(result.stop_reason)},
       {"best_energy",
        result.best.empty() ? nlohmann::json(nullptr) : nlohmann::json(result.best[0].energy)},
       {"best", best},
       {"curves", curvesJson(result.curves)}};
+  writePlanCounters(result, out);
   std::cerr << "done: " << result.evaluations << " evaluations in " << result.seconds << " s, best "
             << (result.best.empty() ? 0.0 : result.best[0].energy) << "\n";
   if (const auto file = args.get("out")) {

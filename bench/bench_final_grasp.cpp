@@ -9,6 +9,7 @@
 
 #include "core/evaluation/StateSampler.h"
 #include "core/grasp/FinalGrasp.h"
+#include "core/planners/FinalGraspObjective.h"
 #include "core/io/HandLoader.h"
 #include "core/io/ObjectLoader.h"
 

@@ -4,9 +4,8 @@ file(GLOB_RECURSE EVOGRASP_CORE_SOURCES CONFIGURE_DEPENDS
 add_library(evograsp_core STATIC ${EVOGRASP_CORE_SOURCES})
 target_include_directories(evograsp_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/..")
 target_link_libraries(evograsp_core
-  PUBLIC Eigen3::Eigen Threads::Threads
-  PRIVATE evograsp_warnings Coin::Coin assimp::assimp fcl Qhull::qhull_r tinyxml2::tinyxml2
-          nlohmann_json::nlohmann_json)
+  PUBLIC Eigen3::Eigen Threads::Threads nlohmann_json::nlohmann_json
+  PRIVATE evograsp_warnings Coin::Coin assimp::assimp fcl Qhull::qhull_r tinyxml2::tinyxml2)
 target_compile_definitions(evograsp_core PRIVATE
   EVOGRASP_SOURCE_RESOURCE_DIR="${EVOGRASP_RESOURCE_DIR}")
 target_precompile_headers(evograsp_core PRIVATE

@@ -1,13 +1,11 @@
 #include "ui/PlanRunner.h"
 
-#include "core/grasp/FinalGrasp.h"
-
 #include <QThread>
 #include <algorithm>
 #include <chrono>
 
 #include "core/Errors.h"
-#include "core/planners/Objective.h"
+#include "core/planners/Planning.h"
 
 namespace evograsp::ui {
 
@@ -18,9 +16,7 @@ class PlanRunner::Observer final : public PlanObserver {
   Observer(PlanRunner& runner, std::uint64_t run_id) : runner_(runner), run_id_(run_id) {}
 
   void onSnapshot(const PlanSnapshot& s) override {
-    double generation_best = std::numeric_limits<double>::infinity();
-    for (double e : s.energies) generation_best = std::min(generation_best, e);
-    curves_.record(s.evaluations, generation_best, s.best_energy);
+    for (const CurvePoint& p : s.new_points) curves_.append(p);
     last_ = s;
     {
       std::unique_lock<std::mutex> lock(runner_.mutex_);
@@ -117,42 +113,8 @@ void PlanRunner::run(std::shared_ptr<const GraspProblem> problem, PlannerSetting
   Observer observer(*this, run_id);
   Outcome outcome;
   try {
-    // The same core classes, with the same parameter mapping, as `evograsp-cli plan`.
-    ContactEnergyObjective contact_objective(*problem);
-    FinalGraspObjective final_objective(*problem);
-    Objective& objective = settings.energy == "final" ? static_cast<Objective&>(final_objective)
-                                                      : static_cast<Objective&>(contact_objective);
-    const SearchSpace& space = problem->space();
-    const double radius = problem->object().max_radius;
-    const Termination termination = settings.termination();
-    if (settings.energy != "contact" && settings.energy != "final")
-      throw InvalidArgument("unknown energy '" + settings.energy + "'");
-    switch (settings.planner) {
-      case PlannerKind::Genetic: {
-        GeneticParameters p = settings.genetic;
-        p.threads = settings.threads;
-        GeneticPlanner planner(space, objective, p, termination, radius);
-        outcome.result = planner.run(settings.seed, &observer, &stop_);
-        break;
-      }
-      case PlannerKind::Annealing: {
-        AnnealingParameters p;
-        p.random = settings.genetic.random;
-        p.best_list_size = settings.genetic.best_list_size;
-        AnnealingPlanner planner(space, objective, p, termination, radius);
-        outcome.result = planner.run(settings.seed, &observer, &stop_);
-        break;
-      }
-      case PlannerKind::Random: {
-        RandomSearchParameters p;
-        p.threads = settings.threads;
-        p.random = settings.genetic.random;
-        p.best_list_size = settings.genetic.best_list_size;
-        RandomPlanner planner(space, objective, p, termination, radius);
-        outcome.result = planner.run(settings.seed, &observer, &stop_);
-        break;
-      }
-    }
+    // The same request and the same core entry point as `evograsp-cli plan`.
+    outcome.result = plan(*problem, settings.request(), &observer, &stop_);
   } catch (const std::exception& e) {
     outcome.error = e.what();
   }

@@ -70,6 +70,7 @@ void PlannerDialog::buildUi() {
   auto* search_form = new QFormLayout(search);
   planner_type_ = new QComboBox;
   planner_type_->setObjectName("plannerType");
+  planner_type_->addItem(tr("Evolutionary annealing (default)"), "evo");
   planner_type_->addItem(tr("Genetic algorithm (thesis)"), "ga");
   planner_type_->addItem(tr("Simulated annealing (GraspIt!)"), "sa");
   planner_type_->addItem(tr("Random search"), "random");

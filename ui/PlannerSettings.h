@@ -7,13 +7,14 @@
 #include "core/planners/AnnealingPlanner.h"
 #include "core/planners/GeneticPlanner.h"
 #include "core/planners/PlanTypes.h"
+#include "core/planners/PlanRequest.h"
 #include "core/planners/RandomPlanner.h"
 
 namespace evograsp::ui {
 
-enum class PlannerKind { Genetic, Annealing, Random };
+enum class PlannerKind { Evo, Genetic, Annealing, Random };
 
-// "ga", "sa", "random": the names evograsp-cli uses, so sessions and CLI output agree.
+// "evo", "ga", "sa", "random": the names evograsp-cli uses, so sessions and CLI output agree.
 const char* plannerName(PlannerKind kind);
 // Throws InvalidArgument for any other name.
 PlannerKind parsePlannerName(const std::string& name);
@@ -21,7 +22,7 @@ PlannerKind parsePlannerName(const std::string& name);
 // Everything the planner dialog edits. The defaults are the thesis defaults: the GA's come from
 // GeneticParameters itself so the GUI cannot drift from the engine.
 struct PlannerSettings {
-  PlannerKind planner = PlannerKind::Genetic;
+  PlannerKind planner = PlannerKind::Evo;
   std::string energy = "contact";  // "final" only once core/grasp provides Q_final
   GeneticParameters genetic;
   long sa_steps = AnnealingParameters{}.max_steps;  // SA step-counter end, as --steps
@@ -32,11 +33,13 @@ struct PlannerSettings {
   int threads = 1;
 
   Termination termination() const;
+  // The core request these settings stand for (what `evograsp-cli plan` would run).
+  PlanRequest request() const;
 };
 
 // The "parameters" object of `evograsp-cli plan` output, with every field of every planner so a
 // saved session restores the whole dialog whichever planner was chosen.
-nlohmann::json parametersJson(const PlannerSettings& settings);
+nlohmann::json parametersJson(const PlannerSettings& settings, const SearchSpace& space);
 // The inverse; fields that are missing keep their thesis default. Throws InvalidArgument (or
 // nlohmann::json exceptions for wrong types) naming the field.
 PlannerSettings settingsFromJson(const std::string& planner, const nlohmann::json& parameters,

@@ -3,30 +3,13 @@
 #include <fstream>
 
 #include "core/Errors.h"
+#include "core/planners/PlanJson.h"
 #include "core/planners/PlanResultJson.h"
 
 namespace evograsp::ui {
 
 namespace {
 
-nlohmann::json poseJson(const Eigen::Isometry3d& X) {
-  Eigen::Quaterniond q(X.linear());
-  if (q.w() < 0) q.coeffs() *= -1.0;  // the CLI's canonical sign, so poses compare equal
-  const Eigen::Vector3d t = X.translation();
-  return {{"t_mm", {t.x(), t.y(), t.z()}}, {"q_wxyz", {q.w(), q.x(), q.y(), q.z()}}};
-}
-
-nlohmann::json curvesJson(const PerformanceCurves& c) {
-  return {{"evaluations", c.evaluations},
-          {"best", c.best},
-          {"online", c.online},
-          {"offline", c.offline}};
-}
-
-// JSON has no infinity; an energy that never became finite is written as null.
-nlohmann::json number(double x) {
-  return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json();
-}
 double numberOr(const nlohmann::json& j, double fallback) {
   return j.is_number() ? j.get<double>() : fallback;
 }
@@ -39,24 +22,15 @@ nlohmann::json sessionJson(const Session& s, const SearchSpace& space) {
                         {"hand", s.hand},
                         {"object", s.object},
                         {"planner", plannerName(s.settings.planner)},
-                        {"parameters", parametersJson(s.settings)},
+                        {"parameters", parametersJson(s.settings, space)},
                         {"seed", s.settings.seed}};
   if (!s.result) return out;
   const PlanResult& r = *s.result;
-  nlohmann::json best = nlohmann::json::array();
-  Eigen::VectorXd dofs(space.dofCount());
-  for (const ScoredState& b : r.best) {
-    nlohmann::json entry = {{"energy", number(b.energy)}, {"state", b.state}};
-    if (static_cast<int>(b.state.size()) == space.size()) {
-      space.dofValues(b.state.data(), dofs);
-      entry["pose"] = poseJson(space.handPose(b.state.data()));
-      entry["dofs"] = std::vector<double>(dofs.data(), dofs.data() + dofs.size());
-    }
-    best.push_back(entry);
-  }
   writePlanCounters(r, out);
-  out["best_energy"] = r.best.empty() ? nlohmann::json() : number(r.best.front().energy);
-  out["best"] = best;
+  out["best_energy"] = r.best.empty() || !std::isfinite(r.best.front().energy)
+                           ? nlohmann::json()
+                           : nlohmann::json(r.best.front().energy);
+  out["best"] = bestListJson(r.best, space);
   out["curves"] = curvesJson(r.curves);
   return out;
 }
@@ -85,17 +59,10 @@ Session sessionFromJson(const nlohmann::json& j) {
         r.best.push_back(std::move(e));
       }
       if (j.contains("curves")) {
-        const auto& c = j.at("curves");
-        r.curves.evaluations = c.at("evaluations").get<std::vector<long>>();
-        for (const auto& [name, out] :
-             {std::pair{"best", &r.curves.best}, std::pair{"online", &r.curves.online},
-              std::pair{"offline", &r.curves.offline}}) {
-          out->clear();
-          for (const auto& v : c.at(name))
-            out->push_back(numberOr(v, std::numeric_limits<double>::quiet_NaN()));
-          if (out->size() != r.curves.evaluations.size())
-            throw Error(std::string("session: curves.") + name +
-                        " does not have one value per evaluation count");
+        try {
+          r.curves = curvesFromJson(j.at("curves"));
+        } catch (const InvalidArgument& e) {
+          throw Error(std::string("session: ") + e.what());
         }
       }
       s.result = std::move(r);

@@ -85,15 +85,4 @@ std::vector<double> parseState(const CommandLine& args, const SearchSpace& space
   return v;
 }
 
-nlohmann::json poseJson(const Eigen::Isometry3d& X) {
-  Eigen::Quaterniond q(X.linear());
-  if (q.w() < 0) q.coeffs() *= -1.0;  // one canonical sign for scripts comparing poses
-  const Eigen::Vector3d t = X.translation();
-  return {{"t_mm", {t.x(), t.y(), t.z()}}, {"q_wxyz", {q.w(), q.x(), q.y(), q.z()}}};
-}
-
-nlohmann::json vectorJson(const Eigen::Ref<const Eigen::VectorXd>& v) {
-  return std::vector<double>(v.data(), v.data() + v.size());
-}
-
 }  // namespace evograsp::cli

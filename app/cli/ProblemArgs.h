@@ -6,6 +6,7 @@
 
 #include "app/cli/CommandLine.h"
 #include "core/evaluation/GraspProblem.h"
+#include "core/planners/PlanJson.h"
 
 namespace evograsp::cli {
 
@@ -22,7 +23,5 @@ Eigen::VectorXd parseDofs(const CommandLine& args, const HandModel& hand,
 std::vector<double> parseState(const CommandLine& args, const SearchSpace& space,
                                const std::string& option = "state");
 
-nlohmann::json poseJson(const Eigen::Isometry3d& X);
-nlohmann::json vectorJson(const Eigen::Ref<const Eigen::VectorXd>& v);
 
 }  // namespace evograsp::cli

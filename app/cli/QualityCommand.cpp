@@ -35,19 +35,10 @@ nlohmann::json runQuality(const CommandLine& args) {
   GraspWrenchSpace wrench_space;
   const FinalGrasp f = evaluateFinalGrasp(*problem, X_OH, dofs, options, scratch, wrench_space);
 
-  nlohmann::json contacts = nlohmann::json::array();
-  for (const GraspContact& c : f.contacts) {
-    const Eigen::Vector3d out = -c.normal_O;
-    contacts.push_back({{"link", hand.links[static_cast<std::size_t>(c.link)].name},
-                        {"point", {c.point_O.x(), c.point_O.y(), c.point_O.z()}},
-                        {"normal", {out.x(), out.y(), out.z()}},
-                        {"mu", c.mu},
-                        {"model", c.model == ContactModel::SoftFinger ? "soft_finger" : "point"}});
-  }
   nlohmann::json result = {{"pose", poseJson(f.grasp.X_OH)},
                            {"dofs", vectorJson(f.grasp.dofs)},
                            {"joint_values", vectorJson(f.grasp.joint_values)},
-                           {"contacts", contacts},
+                           {"contacts", contactsJson(f.contacts, hand)},
                            {"epsilon", f.quality.epsilon},
                            {"volume", f.quality.volume},
                            {"force_closure", f.quality.force_closure},

@@ -67,6 +67,37 @@ double ingberStep(double T, Rng& rng) {
   return u < 0.5 ? -y : y;
 }
 
+void annealingNeighbour(const SearchSpace& space, const double* J, double T_y,
+                        const double* current, double* candidate, Rng& rng) {
+  for (int v = 0; v < space.size(); ++v) {
+    const VariableRange& r = space.range(v);
+    const double x = current[v];
+    double y = x + ingberStep(T_y, rng) * J[v];
+    for (int redraw = 0; y < r.min || y > r.max; ++redraw) {
+      if (r.circular && redraw == 0) {
+        y += y < r.min ? r.width() : -r.width();
+        continue;
+      }
+      if (y < r.min && r.min - y < 1e-7) {
+        y = r.min;
+      } else if (y > r.max && y - r.max < 1e-7) {
+        y = r.max;
+      } else if (redraw > 10000) {
+        y = std::min(std::max(y, r.min), r.max);
+      } else {
+        y = x + ingberStep(T_y, rng) * J[v];
+      }
+    }
+    candidate[v] = y;
+  }
+}
+
+bool annealingAccepts(double current_energy, double candidate_energy, double error_adjust,
+                      double T_h, Rng& rng) {
+  return candidate_energy < current_energy ||
+         std::exp((current_energy - candidate_energy) * error_adjust / T_h) > rng.uniform();
+}
+
 PlanResult AnnealingPlanner::run(std::uint64_t seed, PlanObserver* observer,
                                  const StopToken* stop) {
   const AnnealingParameters& P = parameters_;
@@ -82,7 +113,29 @@ PlanResult AnnealingPlanner::run(std::uint64_t seed, PlanObserver* observer,
   BestList best(space_, object_max_radius_, P.best_list_size, P.best_list_distance);
 
   std::vector<double> current = initialState(space_);
-  double current_energy = 1e8;  // never evaluated: the first legal neighbour is accepted
+  double current_energy = 1e8;  // GraspIt!'s: the first legal neighbour is always accepted
+  // GraspIt! never checks its start; one that collides (a gripper whose closed posture
+  // self-collides) can leave every neighbour illegal. Such a start is replaced by the first legal
+  // uniform state of a stream of its own, so a legal start runs exactly as in GraspIt!.
+  if (!objective_.evaluate(current.data(), 0).legal) {
+    Rng start_rng = Rng::stream(seed, P.random, 0xA5, 0);
+    long repeats = 0;
+    const DrawOutcome o = drawLegalUniform(
+        space_, objective_, 0, start_rng, P.max_consecutive_failures,
+        [&] { return stop && stop->stopRequested(); }, current.data(), current_energy, repeats);
+    result.illegal_repeats += repeats + 1;
+    if (o == DrawOutcome::Impossible)
+      throw InvalidArgument("SA: the start state collides and none of " +
+                            std::to_string(P.max_consecutive_failures) +
+                            " uniformly random states is legal; the hand may always collide "
+                            "(with itself or the object) in this search space");
+    if (o == DrawOutcome::Interrupted) {
+      result.stop_reason = StopReason::StopRequested;
+      result.seconds = clock.elapsed();
+      return result;
+    }
+    ++result.evaluations;
+  }
   std::vector<double> candidate(current.size());
   long k = P.k0;
   long consecutive_failures = 0;
@@ -90,22 +143,16 @@ PlanResult AnnealingPlanner::run(std::uint64_t seed, PlanObserver* observer,
   double best_so_far = std::numeric_limits<double>::infinity();
   long block_steps = 0;
 
-  PlanSnapshot snapshot;
-  snapshot.dimension = dim;
+  SnapshotPublisher publisher(observer, dim);
   const auto publish = [&] {
     result.curves.record(result.evaluations, block_best, best_so_far);
     block_best = std::numeric_limits<double>::infinity();
     block_steps = 0;
-    if (!observer) return;
-    snapshot.generation = k - P.k0;
-    snapshot.evaluations = result.evaluations;
-    snapshot.illegal_repeats = result.illegal_repeats;
-    snapshot.elapsed_s = clock.elapsed();
-    snapshot.best_energy = best_so_far;
-    snapshot.population = current;
-    snapshot.energies = {current_energy};
-    snapshot.elitists = {0};
-    observer->onSnapshot(snapshot);
+    if (!publisher.active()) return;
+    publisher.snapshot.population = current;
+    publisher.snapshot.energies = {current_energy};
+    publisher.snapshot.elitists = {0};
+    publisher.publish(k - P.k0, result, best_so_far, clock.elapsed(), best);
   };
 
   result.stop_reason = StopReason::Steps;
@@ -128,27 +175,7 @@ PlanResult AnnealingPlanner::run(std::uint64_t seed, PlanObserver* observer,
     Evaluation ev;
     bool found = false;
     for (int attempt = 0; attempt < P.neighbour_tries && !found; ++attempt) {
-      for (int v = 0; v < dim; ++v) {
-        const VariableRange& r = space_.range(v);
-        const double x = current[static_cast<std::size_t>(v)];
-        double y = x + ingberStep(T_y, rng) * J[static_cast<std::size_t>(v)];
-        for (int redraw = 0; y < r.min || y > r.max; ++redraw) {
-          if (r.circular && redraw == 0) {
-            y += y < r.min ? r.width() : -r.width();
-            continue;
-          }
-          if (y < r.min && r.min - y < 1e-7) {
-            y = r.min;
-          } else if (y > r.max && y - r.max < 1e-7) {
-            y = r.max;
-          } else if (redraw > 10000) {
-            y = std::min(std::max(y, r.min), r.max);
-          } else {
-            y = x + ingberStep(T_y, rng) * J[static_cast<std::size_t>(v)];
-          }
-        }
-        candidate[static_cast<std::size_t>(v)] = y;
-      }
+      annealingNeighbour(space_, J.data(), T_y, current.data(), candidate.data(), rng);
       ev = objective_.evaluate(candidate.data(), 0);
       if (ev.legal)
         found = true;
@@ -166,8 +193,7 @@ PlanResult AnnealingPlanner::run(std::uint64_t seed, PlanObserver* observer,
     ++result.evaluations;
     block_best = std::min(block_best, ev.energy);
     const double T_h = annealingTemperature(P.t0, P.hc, P.hdims, kd);
-    const bool jump = ev.energy < current_energy ||
-                      std::exp((current_energy - ev.energy) * P.error_adjust / T_h) > rng.uniform();
+    const bool jump = annealingAccepts(current_energy, ev.energy, P.error_adjust, T_h, rng);
     if (jump) {
       current = candidate;
       current_energy = ev.energy;

@@ -3,6 +3,7 @@
 #include <cstdint>
 
 #include "core/planners/Objective.h"
+#include "core/planners/Planner.h"
 #include "core/planners/PlanTypes.h"
 #include "core/random/Random.h"
 
@@ -33,19 +34,29 @@ void validate(const AnnealingParameters& parameters, const SearchSpace& space);
 double annealingTemperature(double t0, double c, int dims, double k);
 double ingberStep(double temperature, Rng& rng);
 
+// GraspIt!'s neighbour of `current` at neighbour temperature T_y: every variable moves by
+// y·J with Ingber's y; a circular variable out of range wraps once, any other is redrawn until
+// it fits (values within 1e-7 of a bound snap to it).
+void annealingNeighbour(const SearchSpace& space, const double* J, double T_y,
+                        const double* current, double* candidate, Rng& rng);
+// Metropolis on the acceptance temperature T_h: better always, worse with
+// exp(−ΔE·ERR_ADJ / T_h) (a uniform is drawn only then).
+bool annealingAccepts(double current_energy, double candidate_energy, double error_adjust,
+                      double T_h, Rng& rng);
+
 // GraspIt!'s simulated annealing (SimAnn + SimAnnPlanner) in our search space: every variable
 // moves by y·J with Ingber's heavy-tailed y, circular variables wrap once, others are redrawn
 // until feasible; up to 11 neighbours are tried until a legal one; Metropolis acceptance on the
 // acceptance temperature; the best list sees every accepted state. Starts from GraspIt!'s
 // dialog defaults (amplitudes at their minimum, the hand 350 mm above the object) with energy
 // 1e8, so the first legal neighbour is always taken. Single-threaded, as in GraspIt!.
-class AnnealingPlanner {
+class AnnealingPlanner final : public Planner {
  public:
   AnnealingPlanner(const SearchSpace& space, Objective& objective, AnnealingParameters parameters,
                    Termination termination, double object_max_radius);
 
   PlanResult run(std::uint64_t seed, PlanObserver* observer = nullptr,
-                 const StopToken* stop = nullptr);
+                 const StopToken* stop = nullptr) override;
 
   // GraspIt!'s neighbour scale J of each variable (graspit-notes §6.1–6.2).
   static std::vector<double> jumps(const SearchSpace& space);

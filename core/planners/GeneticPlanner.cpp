@@ -131,19 +131,13 @@ PlanResult GeneticPlanner::run(std::uint64_t seed, PlanObserver* observer, const
   result.curves.record(result.evaluations, *std::min_element(energies.begin(), energies.end()),
                        elite[0].energy);
 
-  PlanSnapshot snapshot;
-  snapshot.dimension = dim;
+  SnapshotPublisher publisher(observer, dim);
   const auto publish = [&](long generation) {
-    if (!observer) return;
-    snapshot.generation = generation;
-    snapshot.evaluations = result.evaluations;
-    snapshot.illegal_repeats = result.illegal_repeats;
-    snapshot.elapsed_s = clock.elapsed();
-    snapshot.best_energy = elite[0].energy;
-    snapshot.population = population;
-    snapshot.energies = energies;
-    snapshot.elitists = {n, n + 1};
-    observer->onSnapshot(snapshot);
+    if (!publisher.active()) return;
+    publisher.snapshot.population = population;
+    publisher.snapshot.energies = energies;
+    publisher.snapshot.elitists = {n, n + 1};
+    publisher.publish(generation, result, elite[0].energy, clock.elapsed(), best);
   };
   // Generation 0's population has its two best anywhere; put them last like every later one.
   for (int k = 0; k < GeneticParameters::kElitists; ++k) {

@@ -4,6 +4,7 @@
 
 #include "core/planners/GeneticOperators.h"
 #include "core/planners/Objective.h"
+#include "core/planners/Planner.h"
 #include "core/planners/PlanTypes.h"
 
 namespace evograsp {
@@ -39,13 +40,13 @@ void validate(const GeneticParameters& parameters, const SearchSpace& space);
 // Each pair of children draws from its own random stream, derived from the seed, the
 // generation and the pair index, and the pairs are evaluated in parallel: results do not
 // depend on the thread count.
-class GeneticPlanner {
+class GeneticPlanner final : public Planner {
  public:
   GeneticPlanner(const SearchSpace& space, Objective& objective, GeneticParameters parameters,
                  Termination termination, double object_max_radius);
 
   PlanResult run(std::uint64_t seed, PlanObserver* observer = nullptr,
-                 const StopToken* stop = nullptr);
+                 const StopToken* stop = nullptr) override;
 
  private:
   const SearchSpace& space_;

@@ -10,6 +10,22 @@ void requireNonZeroRanges(const SearchSpace& space, const std::string& who) {
       throw InvalidArgument(who + ": search variable '" + r.name + "' has a zero-width range");
 }
 
+void SnapshotPublisher::publish(long generation, const PlanResult& result, double best_energy,
+                                double elapsed_s, const BestList& best) {
+  if (!observer_) return;
+  snapshot.generation = generation;
+  snapshot.evaluations = result.evaluations;
+  snapshot.illegal_repeats = result.illegal_repeats;
+  snapshot.elapsed_s = elapsed_s;
+  snapshot.best_energy = best_energy;
+  snapshot.new_points.clear();
+  for (std::size_t i = published_points_; i < result.curves.size(); ++i)
+    snapshot.new_points.push_back(result.curves.point(i));
+  published_points_ = result.curves.size();
+  snapshot.best = best.entries();
+  observer_->onSnapshot(snapshot);
+}
+
 DrawOutcome drawLegalUniform(const SearchSpace& space, Objective& objective, int worker, Rng& rng,
                              long max_attempts, const std::function<bool()>& interrupted,
                              double* genes, double& energy, long& repeats) {

@@ -19,6 +19,25 @@ inline StopReason interruptedReason(const StopToken* stop) {
   return stop && stop->stopRequested() ? StopReason::StopRequested : StopReason::TimeLimit;
 }
 
+// Hands an observer the snapshot fields every planner fills the same way: the counters, the
+// curve points recorded since the previous snapshot and the best list. The caller sets the
+// population, its energies and the elitists in `snapshot` first.
+class SnapshotPublisher {
+ public:
+  SnapshotPublisher(PlanObserver* observer, int dimension) : observer_(observer) {
+    snapshot.dimension = dimension;
+  }
+  bool active() const { return observer_ != nullptr; }
+  void publish(long generation, const PlanResult& result, double best_energy, double elapsed_s,
+               const BestList& best);
+
+  PlanSnapshot snapshot;
+
+ private:
+  PlanObserver* observer_;
+  std::size_t published_points_ = 0;
+};
+
 enum class DrawOutcome { Legal, Impossible, Interrupted };
 
 // Draws uniform states into `genes` until one is legal (its energy goes to `energy`), counting

@@ -16,6 +16,13 @@ void PerformanceCurves::record(long evaluations_so_far, double generation_best,
   offline.push_back(sum_best_so_far_ / n);
 }
 
+void PerformanceCurves::append(const CurvePoint& p) {
+  evaluations.push_back(p.evaluations);
+  best.push_back(p.best);
+  online.push_back(p.online);
+  offline.push_back(p.offline);
+}
+
 BestList::BestList(const SearchSpace& space, double object_max_radius, std::size_t capacity,
                    double min_distance)
     : space_(space),

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/grasp/FinalGrasp.h"
 #include "core/search/SearchSpace.h"
 
 namespace evograsp {
@@ -13,7 +14,7 @@ namespace evograsp {
 // When a planner stops; whichever limit is reached first. Zero means "no limit" for the
 // counters and the time.
 struct Termination {
-  long max_generations = 0;   // GA generations
+  long max_generations = 0;   // GA generations, evo epochs
   long max_steps = 0;         // SA: GraspIt!'s step counter end (it starts at K0)
   long max_evaluations = 0;   // energy evaluations of legal states
   double time_limit_s = 0.0;  // wall time
@@ -36,6 +37,14 @@ struct ScoredState {
   std::vector<double> state;
 };
 
+// One point of De Jong's measures (see PerformanceCurves).
+struct CurvePoint {
+  long evaluations = 0;
+  double best = 0.0;
+  double online = 0.0;
+  double offline = 0.0;
+};
+
 // What an observer sees once per generation (GA) or per block of steps (SA, random).
 struct PlanSnapshot {
   long generation = 0;
@@ -47,6 +56,11 @@ struct PlanSnapshot {
   std::vector<double> population;  // individuals × dimension, row after row
   std::vector<double> energies;    // one per individual
   std::vector<int> elitists;       // indices into the population (GA: the last two)
+  // The curve points the planner recorded since its previous snapshot, so an observer draws
+  // exactly the planner's own curves.
+  std::vector<CurvePoint> new_points;
+  // The distinct best states so far, best first: what a final-grasp stage would take.
+  std::vector<ScoredState> best;
 };
 
 class PlanObserver {
@@ -65,6 +79,10 @@ struct PerformanceCurves {
   std::vector<double> offline;
 
   void record(long evaluations_so_far, double generation_best, double best_so_far);
+  std::size_t size() const { return best.size(); }
+  CurvePoint point(std::size_t i) const { return {evaluations[i], best[i], online[i], offline[i]}; }
+  // Appends one point as recorded elsewhere (a snapshot's), keeping the running sums unused.
+  void append(const CurvePoint& p);
 
  private:
   double sum_generation_best_ = 0.0;
@@ -100,6 +118,15 @@ class BestList {
 enum class StopReason { Generations, Steps, Evaluations, TimeLimit, TargetEnergy, StopRequested };
 const char* toString(StopReason reason);
 
+// A final grasp made from entry `best_index` of a plan's best list; rank 1 is the best Q_final.
+struct RankedFinalGrasp {
+  int rank = 0;
+  int best_index = 0;
+  std::vector<double> state;      // the pre-grasp it closed from (the entry's, or refined)
+  double pre_grasp_energy = 0.0;  // that pre-grasp's Q_pre
+  FinalGrasp grasp;
+};
+
 struct PlanResult {
   std::string planner;
   std::uint64_t seed = 0;
@@ -114,6 +141,8 @@ struct PlanResult {
   StopReason stop_reason = StopReason::Generations;
   std::vector<ScoredState> best;
   PerformanceCurves curves;
+  std::vector<RankedFinalGrasp> final_grasps;  // ranked by Q_final
+  double final_seconds = 0.0;                  // of `seconds`, the final-grasp stage's
 };
 
 // Wall-clock and budget bookkeeping shared by the planners.

@@ -41,8 +41,7 @@ PlanResult RandomPlanner::run(std::uint64_t seed, PlanObserver* observer, const 
   std::vector<long> repeats(batch);
   std::atomic<bool> impossible{false}, aborted{false};
   double best_so_far = std::numeric_limits<double>::infinity();
-  PlanSnapshot snapshot;
-  snapshot.dimension = dim;
+  SnapshotPublisher publisher(observer, dim);
 
   const auto outOfTime = [&] {
     return (stop && stop->stopRequested()) ||
@@ -88,16 +87,12 @@ PlanResult RandomPlanner::run(std::uint64_t seed, PlanObserver* observer, const 
     best_so_far = std::min(best_so_far, batch_best);
     result.curves.record(result.evaluations, batch_best, best_so_far);
     result.generations = b + 1;
-    if (observer) {
-      snapshot.generation = b + 1;
-      snapshot.evaluations = result.evaluations;
-      snapshot.illegal_repeats = result.illegal_repeats;
-      snapshot.elapsed_s = clock.elapsed();
-      snapshot.best_energy = best_so_far;
+    if (publisher.active()) {
+      PlanSnapshot& snapshot = publisher.snapshot;
       snapshot.population.assign(states.begin(), states.begin() + static_cast<long>(count * d));
       snapshot.energies.assign(energies.begin(), energies.begin() + static_cast<long>(count));
       snapshot.elitists.clear();
-      observer->onSnapshot(snapshot);
+      publisher.publish(b + 1, result, best_so_far, clock.elapsed(), best);
     }
   }
   result.best = best.entries();

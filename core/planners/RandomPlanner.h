@@ -3,6 +3,7 @@
 #include <cstdint>
 
 #include "core/planners/Objective.h"
+#include "core/planners/Planner.h"
 #include "core/planners/PlanTypes.h"
 #include "core/random/Random.h"
 
@@ -20,12 +21,12 @@ struct RandomSearchParameters {
 
 // The thesis's baseline: uniformly random legal states. Sample i of batch b draws from its own
 // stream, so results do not depend on the thread count.
-class RandomPlanner {
+class RandomPlanner final : public Planner {
  public:
   RandomPlanner(const SearchSpace& space, Objective& objective, RandomSearchParameters parameters,
                 Termination termination, double object_max_radius);
   PlanResult run(std::uint64_t seed, PlanObserver* observer = nullptr,
-                 const StopToken* stop = nullptr);
+                 const StopToken* stop = nullptr) override;
 
  private:
   const SearchSpace& space_;

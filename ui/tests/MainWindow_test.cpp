@@ -46,6 +46,12 @@ class MainWindowTest : public QObject {
   T* child(const char* name) {
     return test::namedChild<T>(dialog(), name);
   }
+  // The GA's fields are only live while the GA is the chosen planner (evo is the default).
+  void chooseGeneticPlanner() {
+    auto* planner = child<QComboBox>("plannerType");
+    planner->setCurrentIndex(planner->findData("ga"));
+  }
+
   void type(const char* field, const QString& text) {
     test::typeInto(child<QLineEdit>(field), text);
   }
@@ -84,6 +90,7 @@ class MainWindowTest : public QObject {
   }
 
   void refusesInvalidValues() {
+    chooseGeneticPlanner();
     auto* start = child<QPushButton>("startButton");
     QVERIFY(start->isEnabled());
 
@@ -127,6 +134,7 @@ class MainWindowTest : public QObject {
 
   void plansTwentyGenerationsAndDrawsThePopulation() {
     const int n = 20;
+    chooseGeneticPlanner();
     type("population", QString::number(n));
     type("generations", "20");
     type("seed", "7");

@@ -129,9 +129,12 @@ TEST(CliPlan, ThreadCountDoesNotChangeTheResult) {
 
 TEST(CliPlan, ImpossibleParametersAreRefused) {
   EVOGRASP_REQUIRE_SHARED_MODELS();
-  const char* bad[] = {" --pc 1.5", " --pm -0.1", " --population 7", " --sampling 9",
-                       " --mutation clip", " --alpha -1", " --planner hill", " --range Tz=5:5",
-                       " --range Q=0:1", " --k-sigma 0"};
+  const char* bad[] = {" --planner ga --pc 1.5", " --planner ga --pm -0.1",
+                       " --planner ga --population 7", " --sampling 9",
+                       " --mutation clip", " --planner ga --alpha -1", " --planner hill",
+                       " --range Tz=5:5", " --range Q=0:1", " --planner ga --k-sigma 0",
+                       " --energy fancy", " --chains 0", " --final-grasps -1",
+                       " --refine-steps -2", " --epoch-steps 0"};
   for (const char* b : bad) {
     const auto r = runCommand(cliPath().string() + " plan" + barrettGlass() + " --generations 2" + b);
     EXPECT_NE(r.exit_code, 0) << b;

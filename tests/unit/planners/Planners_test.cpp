@@ -10,51 +10,13 @@
 #include "core/planners/AnnealingPlanner.h"
 #include "core/planners/GeneticPlanner.h"
 #include "core/planners/RandomPlanner.h"
+#include "support/SyntheticPlanning.h"
 
 namespace evograsp {
 namespace {
 
-SearchSpace syntheticSpace() {
-  return SearchSpace(Eigen::Isometry3d::Identity(),
-                     EigenGraspBasis::identity(Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 1)),
-                     Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 1));
-}
-
-// A bowl with its minimum (energy 0) at `target`, and a forbidden box around the origin in
-// (Tx, Ty) that the minimum sits right next to, like a grasp next to the object.
-class BowlObjective final : public Objective {
- public:
-  explicit BowlObjective(const SearchSpace& space, double delay_us = 0)
-      : space_(space), delay_us_(delay_us) {
-    target_ = {60, 0, 40, 1.0, 0.5, 1.5, 0.2, -0.3};
-  }
-  const char* name() const override { return "bowl"; }
-  void prepare(int) override {}
-  Evaluation evaluate(const double* s, int) override {
-    calls_.fetch_add(1, std::memory_order_relaxed);
-    if (delay_us_ > 0) {
-      const auto until =
-          std::chrono::steady_clock::now() + std::chrono::duration<double, std::micro>(delay_us_);
-      while (std::chrono::steady_clock::now() < until) {
-      }
-    }
-    if (std::abs(s[0]) < 50 && std::abs(s[1]) < 50) return {false, 0.0};
-    double e = 0;
-    for (int k = 0; k < space_.size(); ++k) {
-      const double z = (s[k] - target_[static_cast<std::size_t>(k)]) / space_.range(k).width();
-      e += 100 * z * z;
-    }
-    return {true, e};
-  }
-  bool legal(const double* s) const { return !(std::abs(s[0]) < 50 && std::abs(s[1]) < 50); }
-  long calls() const { return calls_; }
-
- private:
-  const SearchSpace& space_;
-  double delay_us_;
-  std::vector<double> target_;
-  std::atomic<long> calls_{0};
-};
+using test::BowlObjective;
+using test::syntheticSpace;
 
 class Recorder final : public PlanObserver {
  public:
@@ -258,7 +220,9 @@ TEST(AnnealingPlanner, RunsGraspItsStepBudgetAndImproves) {
       AnnealingPlanner(space, objective, AnnealingParameters{}, Termination{}, 100.0)
           .run(2, &recorder);
   EXPECT_EQ(r.generations, 40000);  // 70,000 − K0 = 30,000
-  EXPECT_EQ(r.evaluations, 40000);
+  // GraspIt!'s start (Tx = Ty = 0) lies in the bowl's illegal box, so the run starts from the
+  // first legal uniform state instead: one evaluation more than the 40,000 steps.
+  EXPECT_EQ(r.evaluations, 40001);
   EXPECT_EQ(r.stop_reason, StopReason::Steps);
   EXPECT_LT(r.best.front().energy, 5.0);
   for (std::size_t i = 1; i < recorder.best.size(); ++i)
@@ -271,6 +235,23 @@ TEST(AnnealingPlanner, RunsGraspItsStepBudgetAndImproves) {
   const PlanResult again =
       AnnealingPlanner(space, objective, AnnealingParameters{}, Termination{}, 100.0).run(2);
   EXPECT_EQ(again.best.front().state, r.best.front().state);
+}
+
+TEST(AnnealingPlanner, NeverStartsFromAStateThatCollides) {
+  const SearchSpace space = syntheticSpace();
+  struct Never final : Objective {
+    const char* name() const override { return "never"; }
+    void prepare(int) override {}
+    Evaluation evaluate(const double*, int) override { return {false, 0.0}; }
+  } never;
+  AnnealingParameters p;
+  p.max_consecutive_failures = 300;
+  try {
+    AnnealingPlanner(space, never, p, Termination{}, 100.0).run(1);
+    FAIL() << "expected an error";
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("start state collides"), std::string::npos) << e.what();
+  }
 }
 
 TEST(AnnealingPlanner, StartsAtGraspItsDialogDefaults) {

@@ -1,0 +1,259 @@
+#include "core/planners/EvoPlanner.h"
+
+#include <algorithm>
+#include <atomic>
+#include <numeric>
+
+#include "core/Errors.h"
+#include "core/parallel/ThreadPool.h"
+#include "core/planners/GeneticPlanner.h"
+#include "core/planners/PlanSupport.h"
+
+namespace evograsp {
+
+void validate(const EvoParameters& p, const SearchSpace& space) {
+  const auto fail = [](const std::string& m) { throw InvalidArgument("evo: " + m); };
+  if (p.chains < 1) fail("at least one chain is needed, got " + std::to_string(p.chains));
+  if (p.steps < 1) fail("steps per chain must be positive, got " + std::to_string(p.steps));
+  if (p.epoch_steps < 1) fail("epoch steps must be positive, got " + std::to_string(p.epoch_steps));
+  if (!(p.selection_fraction >= 0 && p.selection_fraction <= 0.5))
+    fail("the selection fraction must be in [0, 0.5], got " +
+         std::to_string(p.selection_fraction));
+  if (!(p.k_start >= 0) || !(p.k_end > p.k_start))
+    fail("the schedule needs 0 <= k_start < k_end, got " + std::to_string(p.k_start) + " and " +
+         std::to_string(p.k_end));
+  if (p.start == EvoStart::Genetic && p.ga_generations < 1)
+    fail("a GA start needs at least one GA generation");
+  if (p.max_initial_attempts < 1) fail("the initial draw limit must be positive");
+  AnnealingParameters a = p.annealing;
+  a.max_steps = a.k0 + 1;  // SA's own step budget does not apply here
+  validate(a, space);
+}
+
+EvoPlanner::EvoPlanner(const SearchSpace& space, Objective& objective, EvoParameters parameters,
+                       Termination termination, double object_max_radius)
+    : space_(space),
+      objective_(objective),
+      parameters_(parameters),
+      termination_(termination),
+      object_max_radius_(object_max_radius) {
+  validate(parameters_, space_);
+}
+
+namespace {
+
+struct AnnealingChain {
+  std::vector<double> state;
+  double energy = std::numeric_limits<double>::infinity();
+  std::vector<double> candidate;
+  long evaluations = 0;  // this epoch's
+  long illegal = 0;
+  double epoch_best = std::numeric_limits<double>::infinity();
+};
+
+BestList mergedBest(const SearchSpace& space, double radius, const AnnealingParameters& a,
+                    const std::vector<BestList>& lists) {
+  BestList merged(space, radius, a.best_list_size, a.best_list_distance);
+  for (const BestList& list : lists)
+    for (const ScoredState& s : list.entries()) merged.offer(s.energy, s.state.data());
+  return merged;
+}
+
+}  // namespace
+
+PlanResult EvoPlanner::run(std::uint64_t seed, PlanObserver* observer, const StopToken* stop) {
+  const EvoParameters& P = parameters_;
+  const AnnealingParameters& A = P.annealing;
+  const RunClock clock;
+  const int dim = space_.size();
+  const auto M = static_cast<std::size_t>(P.chains);
+  ThreadPool pool(P.threads);
+  objective_.prepare(pool.size());
+  const std::vector<double> J = AnnealingPlanner::jumps(space_);
+
+  PlanResult result;
+  result.planner = "evo";
+  result.seed = seed;
+  std::vector<AnnealingChain> chains(M);
+  std::vector<BestList> lists;
+  for (std::size_t c = 0; c < M; ++c) {
+    lists.emplace_back(space_, object_max_radius_, A.best_list_size, A.best_list_distance);
+    chains[c].state.resize(static_cast<std::size_t>(dim));
+    chains[c].candidate.resize(static_cast<std::size_t>(dim));
+  }
+  std::atomic<bool> aborted{false};
+  const auto outOfTime = [&] {
+    return (stop && stop->stopRequested()) ||
+           (termination_.time_limit_s > 0 && clock.elapsed() >= termination_.time_limit_s);
+  };
+  const auto finish = [&](StopReason reason) {
+    result.stop_reason = reason;
+    result.best = mergedBest(space_, object_max_radius_, A, lists).entries();
+    result.seconds = clock.elapsed();
+    return result;
+  };
+
+  // Starts.
+  if (P.start == EvoStart::Genetic) {
+    GeneticParameters g;
+    g.threads = P.threads;
+    g.random = P.random;
+    Termination t = termination_;
+    t.max_generations = P.ga_generations;
+    GeneticPlanner ga(space_, objective_, g, t, object_max_radius_);
+    const PlanResult first = ga.run(seed, nullptr, stop);
+    result.evaluations += first.evaluations;
+    result.illegal_repeats += first.illegal_repeats;
+    result.capped_repeats += first.capped_repeats;
+    result.parent_copies += first.parent_copies;
+    if (first.best.empty()) return finish(first.stop_reason);
+    for (std::size_t c = 0; c < M; ++c) {
+      const ScoredState& s = first.best[c % first.best.size()];
+      chains[c].state = s.state;
+      chains[c].energy = s.energy;
+      lists[c].offer(s.energy, s.state.data());
+    }
+  } else {
+    std::atomic<bool> impossible{false};
+    std::vector<long> repeats(M, 0);
+    pool.parallelFor(
+        M,
+        [&](std::size_t b, std::size_t e, int w) {
+          for (std::size_t c = b; c < e && !impossible && !aborted; ++c) {
+            Rng rng = Rng::stream(seed, P.random, 0, c);
+            const DrawOutcome o =
+                drawLegalUniform(space_, objective_, w, rng, P.max_initial_attempts, outOfTime,
+                                 chains[c].state.data(), chains[c].energy, repeats[c]);
+            if (o == DrawOutcome::Impossible) impossible = true;
+            if (o == DrawOutcome::Interrupted) aborted = true;
+          }
+        },
+        1);
+    for (long r : repeats) result.illegal_repeats += r;
+    if (impossible)
+      throw InvalidArgument("evo: no legal state found in " +
+                            std::to_string(P.max_initial_attempts) +
+                            " uniformly random states; the hand may always collide (with "
+                            "itself or the object) in this search space");
+    if (aborted) return finish(interruptedReason(stop));
+    result.evaluations += static_cast<long>(M);
+    for (std::size_t c = 0; c < M; ++c)
+      lists[c].offer(chains[c].energy, chains[c].state.data());
+  }
+
+  double best_so_far = std::numeric_limits<double>::infinity();
+  for (const AnnealingChain& c : chains) best_so_far = std::min(best_so_far, c.energy);
+  result.curves.record(result.evaluations, best_so_far, best_so_far);
+
+  SnapshotPublisher publisher(observer, dim);
+  std::vector<std::size_t> order(M);
+  const auto rank = [&] {
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return chains[a].energy < chains[b].energy; });
+  };
+  const auto publish = [&](long epoch) {
+    if (!publisher.active()) return;
+    PlanSnapshot& s = publisher.snapshot;
+    s.population.clear();
+    s.energies.clear();
+    for (const AnnealingChain& c : chains) {
+      s.population.insert(s.population.end(), c.state.begin(), c.state.end());
+      s.energies.push_back(c.energy);
+    }
+    rank();
+    s.elitists.assign(order.begin(), order.begin() + static_cast<long>(std::min<std::size_t>(2, M)));
+    publisher.publish(epoch, result, best_so_far, clock.elapsed(),
+                      mergedBest(space_, object_max_radius_, A, lists));
+  };
+  publish(0);
+
+  const auto replaced = static_cast<std::size_t>(P.selection_fraction * static_cast<double>(M));
+  long done = 0;  // steps taken by every chain
+  long epoch = 0;
+  result.stop_reason = StopReason::Steps;
+  while (done < P.steps) {
+    if (termination_.max_generations > 0 && epoch >= termination_.max_generations) {
+      result.stop_reason = StopReason::Generations;
+      break;
+    }
+    if (termination_.max_evaluations > 0 && result.evaluations >= termination_.max_evaluations) {
+      result.stop_reason = StopReason::Evaluations;
+      break;
+    }
+    if (best_so_far <= termination_.target_energy) {
+      result.stop_reason = StopReason::TargetEnergy;
+      break;
+    }
+    if (outOfTime()) {
+      result.stop_reason = interruptedReason(stop);
+      break;
+    }
+    ++epoch;
+    const long length = std::min(P.epoch_steps, P.steps - done);
+    pool.parallelFor(
+        M,
+        [&](std::size_t b, std::size_t e, int w) {
+          for (std::size_t c = b; c < e && !aborted; ++c) {
+            AnnealingChain& ch = chains[c];
+            Rng rng = Rng::stream(seed, P.random, static_cast<std::uint64_t>(epoch), c);
+            ch.evaluations = ch.illegal = 0;
+            ch.epoch_best = std::numeric_limits<double>::infinity();
+            for (long s = 0; s < length; ++s) {
+              if ((s & 15) == 15 && outOfTime()) {
+                aborted = true;
+                return;
+              }
+              const double k = P.k_start + (P.k_end - P.k_start) * static_cast<double>(done + s) /
+                                               static_cast<double>(P.steps);
+              const double T_y =
+                  annealingTemperature(A.t0, A.yc, A.ydims, k) * A.neighbour_adjust;
+              Evaluation ev;
+              for (int attempt = 0; attempt < A.neighbour_tries && !ev.legal; ++attempt) {
+                annealingNeighbour(space_, J.data(), T_y, ch.state.data(), ch.candidate.data(),
+                                   rng);
+                ev = objective_.evaluate(ch.candidate.data(), w);
+                if (!ev.legal) ++ch.illegal;
+              }
+              if (!ev.legal) continue;  // every try collided: the chain stays where it is
+              ++ch.evaluations;
+              ch.epoch_best = std::min(ch.epoch_best, ev.energy);
+              const double T_h = annealingTemperature(A.t0, A.hc, A.hdims, k);
+              if (annealingAccepts(ch.energy, ev.energy, A.error_adjust, T_h, rng)) {
+                ch.state.swap(ch.candidate);
+                ch.energy = ev.energy;
+                lists[c].offer(ch.energy, ch.state.data());
+              }
+            }
+          }
+        },
+        1);
+    double epoch_best = std::numeric_limits<double>::infinity();
+    for (const AnnealingChain& c : chains) {
+      result.evaluations += c.evaluations;
+      result.illegal_repeats += c.illegal;
+      epoch_best = std::min(epoch_best, c.epoch_best);
+    }
+    if (aborted) {
+      result.stop_reason = interruptedReason(stop);
+      break;
+    }
+    done += length;
+    for (const AnnealingChain& c : chains) best_so_far = std::min(best_so_far, c.energy);
+    best_so_far = std::min(best_so_far, epoch_best);
+    result.curves.record(result.evaluations, epoch_best, best_so_far);
+    // Selection: the worst chains continue from the best chains' states.
+    rank();
+    for (std::size_t i = 0; i < replaced; ++i) {
+      AnnealingChain& worst = chains[order[M - 1 - i]];
+      const AnnealingChain& good = chains[order[i]];
+      worst.state = good.state;
+      worst.energy = good.energy;
+    }
+    publish(epoch);
+  }
+  result.generations = epoch;
+  return finish(result.stop_reason);
+}
+
+}  // namespace evograsp

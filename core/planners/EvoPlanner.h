@@ -1,0 +1,64 @@
+#pragma once
+
+#include <cstdint>
+
+#include "core/planners/AnnealingPlanner.h"
+#include "core/planners/Objective.h"
+#include "core/planners/Planner.h"
+#include "core/planners/PlanTypes.h"
+#include "core/random/Random.h"
+
+namespace evograsp {
+
+// How the chains of the evolutionary annealer begin.
+enum class EvoStart {
+  Uniform,  // each chain from its own uniformly random legal state
+  Genetic,  // the thesis GA runs first (ga_generations); the chains start from its best list
+};
+
+struct EvoParameters {
+  int chains = 16;           // M annealing chains, the population
+  long steps = 3000;         // legal steps per chain
+  long epoch_steps = 100;    // steps between selections (and snapshots)
+  // At each selection the worst chains (this fraction of M, by current energy) restart from
+  // copies of the best ones: the effort follows the good basins ("go with the winners").
+  double selection_fraction = 0.25;
+  // The chains' schedule: GraspIt!'s Ingber temperatures with the step counter running from
+  // k_start to k_end over a chain's `steps` (GraspIt!'s own run spans 30,000 to 70,000).
+  double k_start = 30000;
+  double k_end = 70000;
+  EvoStart start = EvoStart::Uniform;
+  long ga_generations = 0;   // EvoStart::Genetic: thesis GA generations before the chains
+  AnnealingParameters annealing;  // Ingber constants, neighbour tries, best-list settings
+  long max_initial_attempts = 100000;
+  RandomKind random = RandomKind::LEcuyer;
+  int threads = 1;  // <= 0: all hardware threads
+};
+
+void validate(const EvoParameters& parameters, const SearchSpace& space);
+
+// The default planner: a population of GraspIt!-style annealing chains (the thesis's search
+// space and SA's neighbours) under selection, one answer to the premature convergence of the
+// thesis GA (chapter 5.2: hybrids with local search). Each chain anneals on a compressed
+// schedule; every epoch the worst chains are replaced by copies of the best, so the population
+// spreads over many basins early and concentrates its steps on the best ones late.
+//
+// Chain c of epoch e draws from its own stream (seed, e, c) and the chains advance in parallel,
+// so results do not depend on the thread count.
+class EvoPlanner final : public Planner {
+ public:
+  EvoPlanner(const SearchSpace& space, Objective& objective, EvoParameters parameters,
+             Termination termination, double object_max_radius);
+
+  PlanResult run(std::uint64_t seed, PlanObserver* observer = nullptr,
+                 const StopToken* stop = nullptr) override;
+
+ private:
+  const SearchSpace& space_;
+  Objective& objective_;
+  EvoParameters parameters_;
+  Termination termination_;
+  double object_max_radius_;
+};
+
+}  // namespace evograsp

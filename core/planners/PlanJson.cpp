@@ -1,0 +1,229 @@
+#include "core/planners/PlanJson.h"
+
+#include "core/Errors.h"
+#include "core/planners/ParameterJson.h"
+#include "core/planners/PlanResultJson.h"
+
+namespace evograsp {
+
+namespace {
+
+nlohmann::json number(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
+
+double numberOr(const nlohmann::json& j, double fallback) {
+  return j.is_number() ? j.get<double>() : fallback;
+}
+
+const char* evoStartName(EvoStart s) { return s == EvoStart::Genetic ? "ga" : "uniform"; }
+
+}  // namespace
+
+nlohmann::json poseJson(const Eigen::Isometry3d& X) {
+  Eigen::Quaterniond q(X.linear());
+  if (q.w() < 0) q.coeffs() *= -1.0;
+  const Eigen::Vector3d t = X.translation();
+  return {{"t_mm", {t.x(), t.y(), t.z()}}, {"q_wxyz", {q.w(), q.x(), q.y(), q.z()}}};
+}
+
+nlohmann::json vectorJson(const Eigen::Ref<const Eigen::VectorXd>& v) {
+  return std::vector<double>(v.data(), v.data() + v.size());
+}
+
+nlohmann::json contactsJson(const std::vector<GraspContact>& contacts, const HandModel& hand) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const GraspContact& c : contacts) {
+    const Eigen::Vector3d normal = -c.normal_O;
+    out.push_back({{"link", hand.links[static_cast<std::size_t>(c.link)].name},
+                   {"point", {c.point_O.x(), c.point_O.y(), c.point_O.z()}},
+                   {"normal", {normal.x(), normal.y(), normal.z()}},
+                   {"mu", c.mu},
+                   {"model", c.model == ContactModel::SoftFinger ? "soft_finger" : "point"}});
+  }
+  return out;
+}
+
+nlohmann::json bestListJson(const std::vector<ScoredState>& best, const SearchSpace& space) {
+  nlohmann::json out = nlohmann::json::array();
+  Eigen::VectorXd dofs(space.dofCount());
+  for (const ScoredState& b : best) {
+    nlohmann::json entry = {{"energy", number(b.energy)}, {"state", b.state}};
+    if (static_cast<int>(b.state.size()) == space.size()) {
+      space.dofValues(b.state.data(), dofs);
+      entry["pose"] = poseJson(space.handPose(b.state.data()));
+      entry["dofs"] = vectorJson(dofs);
+    }
+    out.push_back(entry);
+  }
+  return out;
+}
+
+nlohmann::json finalGraspsJson(const std::vector<RankedFinalGrasp>& grasps, const HandModel& hand) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const RankedFinalGrasp& g : grasps) {
+    const FinalGrasp& f = g.grasp;
+    out.push_back({{"rank", g.rank},
+                   {"best_index", g.best_index},
+                   {"state", g.state},
+                   {"pre_grasp_energy", number(g.pre_grasp_energy)},
+                   {"pose", poseJson(f.grasp.X_OH)},
+                   {"dofs", vectorJson(f.grasp.dofs)},
+                   {"contacts", contactsJson(f.contacts, hand)},
+                   {"epsilon", f.quality.epsilon},
+                   {"volume", f.quality.volume},
+                   {"force_closure", f.quality.force_closure},
+                   {"energy", f.energy}});
+  }
+  return out;
+}
+
+nlohmann::json curvesJson(const PerformanceCurves& c, std::size_t max_points) {
+  const std::size_t n = c.size();
+  const std::size_t step =
+      max_points == 0 ? 1 : std::max<std::size_t>(1, (n + max_points - 1) / max_points);
+  nlohmann::json j = {{"evaluations", nlohmann::json::array()},
+                      {"best", nlohmann::json::array()},
+                      {"online", nlohmann::json::array()},
+                      {"offline", nlohmann::json::array()}};
+  for (std::size_t i = 0; i < n; i += step) {
+    const std::size_t k = (i + step >= n) ? n - 1 : i;
+    j["evaluations"].push_back(c.evaluations[k]);
+    j["best"].push_back(number(c.best[k]));
+    j["online"].push_back(number(c.online[k]));
+    j["offline"].push_back(number(c.offline[k]));
+    if (k == n - 1) break;
+  }
+  return j;
+}
+
+PerformanceCurves curvesFromJson(const nlohmann::json& c) {
+  PerformanceCurves r;
+  const auto evaluations = c.at("evaluations").get<std::vector<long>>();
+  std::vector<double> columns[3];
+  const char* names[3] = {"best", "online", "offline"};
+  for (int i = 0; i < 3; ++i) {
+    for (const auto& v : c.at(names[i]))
+      columns[i].push_back(numberOr(v, std::numeric_limits<double>::quiet_NaN()));
+    if (columns[i].size() != evaluations.size())
+      throw InvalidArgument(std::string("curves.") + names[i] +
+                            " does not have one value per evaluation count");
+  }
+  for (std::size_t k = 0; k < evaluations.size(); ++k)
+    r.append({evaluations[k], columns[0][k], columns[1][k], columns[2][k]});
+  return r;
+}
+
+namespace {
+
+void annealingJson(const AnnealingParameters& p, nlohmann::json& j) {
+  j["steps"] = p.max_steps;
+  j["k0"] = p.k0;
+  j["t0"] = p.t0;
+  j["yc"] = p.yc;
+  j["hc"] = p.hc;
+  j["ydims"] = p.ydims;
+  j["hdims"] = p.hdims;
+  j["err_adj"] = p.error_adjust;
+  j["nbr_adj"] = p.neighbour_adjust;
+}
+
+void evoJson(const EvoParameters& p, nlohmann::json& j) {
+  j["chains"] = p.chains;
+  j["chain_steps"] = p.steps;
+  j["epoch_steps"] = p.epoch_steps;
+  j["selection_fraction"] = p.selection_fraction;
+  j["k_start"] = p.k_start;
+  j["k_end"] = p.k_end;
+  j["start"] = evoStartName(p.start);
+  j["ga_generations"] = p.ga_generations;
+}
+
+}  // namespace
+
+nlohmann::json planParametersJson(const PlanRequest& r, const SearchSpace& space,
+                                  bool every_planner) {
+  nlohmann::json j = nlohmann::json::object();
+  const bool all = every_planner;
+  if (all || r.planner == "ga")
+    j.update(geneticParametersJson(r.genetic, r.termination.max_generations
+                                                  ? r.termination.max_generations
+                                                  : 5000));
+  if (all || r.planner == "sa") annealingJson(r.annealing, j);
+  if (all || r.planner == "random")
+    j["samples"] = r.termination.max_evaluations ? r.termination.max_evaluations
+                                                 : r.random_search.samples;
+  if (all || r.planner == "evo") evoJson(r.evo, j);
+  j["energy"] = r.energy;
+  j["random"] = r.random == RandomKind::LEcuyer ? "lecuyer" : "xoshiro";
+  j["threads"] = r.threads;
+  j["time_limit"] = r.termination.time_limit_s;
+  j["max_evaluations"] = r.termination.max_evaluations;
+  j["best_size"] = r.best_list_size;
+  j["final_grasps"] = r.final_stage.count;
+  j["refine_steps"] = r.final_stage.refine_steps;
+  nlohmann::json ranges = nlohmann::json::object();
+  for (const auto& v : space.ranges()) ranges[v.name] = {v.min, v.max};
+  j["ranges"] = ranges;
+  return j;
+}
+
+PlanRequest planRequestFromJson(const std::string& planner, const nlohmann::json& j,
+                                std::uint64_t seed) {
+  PlanRequest r;
+  r.planner = planner;
+  r.seed = seed;
+  GeneticParameters& g = r.genetic;
+  g.population = j.value("population", g.population);
+  g.crossover_probability = j.value("pc", g.crossover_probability);
+  g.mutation_probability = j.value("pm", g.mutation_probability);
+  g.alpha = j.value("alpha", g.alpha);
+  g.sampling = parseBlxSampling(j.value("sampling", static_cast<int>(g.sampling)));
+  g.mutation = parseMutationSampling(j.value("mutation", std::string(toString(g.mutation))));
+  g.k_sigma = j.value("k_sigma", g.k_sigma);
+  if (planner == "ga") r.termination.max_generations = j.value("generations", 5000L);
+  AnnealingParameters& a = r.annealing;
+  a.max_steps = j.value("steps", a.max_steps);
+  EvoParameters& e = r.evo;
+  e.chains = j.value("chains", e.chains);
+  e.steps = j.value("chain_steps", e.steps);
+  e.epoch_steps = j.value("epoch_steps", e.epoch_steps);
+  e.selection_fraction = j.value("selection_fraction", e.selection_fraction);
+  e.k_start = j.value("k_start", e.k_start);
+  e.k_end = j.value("k_end", e.k_end);
+  const std::string start = j.value("start", std::string(evoStartName(e.start)));
+  if (start != "uniform" && start != "ga")
+    throw InvalidArgument("parameters.start must be uniform or ga, got '" + start + "'");
+  e.start = start == "ga" ? EvoStart::Genetic : EvoStart::Uniform;
+  e.ga_generations = j.value("ga_generations", e.ga_generations);
+  r.energy = j.value("energy", r.energy);
+  const std::string random = j.value("random", std::string("lecuyer"));
+  if (random != "lecuyer" && random != "xoshiro")
+    throw InvalidArgument("parameters.random must be lecuyer or xoshiro, got '" + random + "'");
+  r.random = random == "lecuyer" ? RandomKind::LEcuyer : RandomKind::Xoshiro;
+  r.threads = j.value("threads", r.threads);
+  r.termination.time_limit_s = j.value("time_limit", r.termination.time_limit_s);
+  r.termination.max_evaluations = j.value("max_evaluations", r.termination.max_evaluations);
+  r.best_list_size = j.value("best_size", r.best_list_size);
+  r.final_stage.count = j.value("final_grasps", r.final_stage.count);
+  r.final_stage.refine_steps = j.value("refine_steps", r.final_stage.refine_steps);
+  return r;
+}
+
+nlohmann::json planResultJson(const PlanResult& result, const PlanRequest& request,
+                              const GraspProblem& problem, const SearchSpace& space) {
+  nlohmann::json out = {
+      {"planner", result.planner},
+      {"hand", problem.hand().name},
+      {"object", problem.object().name},
+      {"parameters", planParametersJson(request, space)},
+      {"seed", result.seed},
+      {"best_energy",
+       result.best.empty() ? nlohmann::json(nullptr) : number(result.best.front().energy)},
+      {"best", bestListJson(result.best, space)},
+      {"curves", curvesJson(result.curves, 2000)},
+      {"final_grasps", finalGraspsJson(result.final_grasps, problem.hand())},
+      {"final_seconds", result.final_seconds}};
+  writePlanCounters(result, out);
+  return out;
+}
+
+}  // namespace evograsp

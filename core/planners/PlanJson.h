@@ -1,0 +1,45 @@
+#pragma once
+
+#include <Eigen/Geometry>
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "core/evaluation/GraspProblem.h"
+#include "core/planners/PlanRequest.h"
+#include "core/planners/PlanTypes.h"
+
+namespace evograsp {
+
+// The one spelling of plans in JSON, shared by `evograsp-cli` and the GUI's saved sessions.
+// Energies that never became finite are written as null.
+
+// {"t_mm": [x, y, z], "q_wxyz": [w, x, y, z]} with w >= 0, so equal poses compare equal.
+nlohmann::json poseJson(const Eigen::Isometry3d& X);
+nlohmann::json vectorJson(const Eigen::Ref<const Eigen::VectorXd>& v);
+
+// Each contact: link name, point, normal (the object's outward normal), mu, model.
+nlohmann::json contactsJson(const std::vector<GraspContact>& contacts, const HandModel& hand);
+// Best first: energy, state, pose and DOFs.
+nlohmann::json bestListJson(const std::vector<ScoredState>& best, const SearchSpace& space);
+// Each: rank, best_index, pose, dofs (after closing), contacts, epsilon, volume,
+// force_closure, energy (Q_final).
+nlohmann::json finalGraspsJson(const std::vector<RankedFinalGrasp>& grasps, const HandModel& hand);
+// evaluations, best, online, offline; at most max_points evenly spread points with the last one
+// (0: all of them).
+nlohmann::json curvesJson(const PerformanceCurves& curves, std::size_t max_points = 0);
+PerformanceCurves curvesFromJson(const nlohmann::json& j);
+
+// The "parameters" object: the chosen planner's parameters and the shared ones (energy, random,
+// threads, time_limit, max_evaluations, ranges, final_grasps). With `every_planner`, the other
+// planners' parameters too, so a saved session restores the whole dialog.
+nlohmann::json planParametersJson(const PlanRequest& request, const SearchSpace& space,
+                                  bool every_planner = false);
+// The inverse; absent fields keep their defaults. Throws InvalidArgument naming a bad value.
+PlanRequest planRequestFromJson(const std::string& planner, const nlohmann::json& parameters,
+                                std::uint64_t seed);
+
+// `evograsp-cli plan`'s document for a finished plan.
+nlohmann::json planResultJson(const PlanResult& result, const PlanRequest& request,
+                              const GraspProblem& problem, const SearchSpace& space);
+
+}  // namespace evograsp

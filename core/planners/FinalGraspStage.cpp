@@ -97,14 +97,19 @@ std::vector<RankedFinalGrasp> finalGraspsOf(const GraspProblem& problem, const S
           RankedFinalGrasp& g = out[i];
           g.best_index = chosen[i];
           g.state = best[static_cast<std::size_t>(chosen[i])].state;
-          if (options.refine_steps > 0) {
+          const auto close = [&] {
+            g.pre_grasp_energy = evaluateState(problem, g.state.data(), scratch[wi]).energy;
+            space.dofValues(g.state.data(), dofs);
+            g.grasp = evaluateFinalGrasp(problem, space.handPose(g.state.data()), dofs,
+                                         options.grasp, scratch[wi], wrench_spaces[wi]);
+          };
+          close();
+          // Only a pre-grasp that does not close into force closure is refined.
+          if (options.refine_steps > 0 && !g.grasp.quality.force_closure) {
             Rng rng = Rng::stream(seed, random, 0xF1A1, i);
             g.state = refined(space, objective, w, g.state, options, rng);
+            close();
           }
-          g.pre_grasp_energy = evaluateState(problem, g.state.data(), scratch[wi]).energy;
-          space.dofValues(g.state.data(), dofs);
-          g.grasp = evaluateFinalGrasp(problem, space.handPose(g.state.data()), dofs,
-                                       options.grasp, scratch[wi], wrench_spaces[wi]);
         }
       },
       1);

@@ -16,10 +16,11 @@ struct FinalStageOptions {
   // or in angle; of close ones only the better (earlier in the best list) is carried through.
   double min_distance_mm = 10.0;
   double min_angle_rad = 10.0 * M_PI / 180.0;
-  // Each chosen pre-grasp is refined by a short annealing chain on the guided final-grasp energy
-  // (FinalGraspObjective) before it is reported: the pre-grasps that minimise Q_pre often close
-  // into grasps without force closure (a Barrett's fingers side by side on one face), and a few
-  // nearby steps find one that closes around the object. 0 steps reports the pre-grasps as they
+  // Each chosen pre-grasp that does not close into force closure is refined by a short
+  // annealing chain on the guided final-grasp energy (FinalGraspObjective) before it is
+  // reported: the pre-grasps that minimise Q_pre often close into grasps without force closure
+  // (a Barrett's fingers side by side on one face), and a few nearby steps find one that closes
+  // around the object. 0 steps reports the pre-grasps as they
   // are. The schedule is GraspIt!'s late one, k_start to k_end.
   long refine_steps = 60;
   double refine_k_start = 50000;

@@ -13,6 +13,15 @@ install(TARGETS evograsp-cli RUNTIME DESTINATION bin)
 target_link_libraries(evograsp-cli PRIVATE PkgConfig::OSMESA evograsp_render)
 set_target_properties(evograsp-cli PROPERTIES ENABLE_EXPORTS ON)
 
+# compare's default pairs: GraspIt!'s models beside the source tree (see ComparePairs.cpp).
+target_compile_definitions(evograsp-cli PRIVATE EVOGRASP_CLI_SHARED_DIR="${EVOGRASP_SHARED_DIR}")
+# compare's plots (Qt Charts, offscreen). Linked after OSMesa, which must stay first (above).
+# Without the Qt layer compare writes its tables and no plots.
+if(TARGET evograsp_plot)
+  target_link_libraries(evograsp-cli PRIVATE evograsp_plot)
+  target_compile_definitions(evograsp-cli PRIVATE EVOGRASP_CLI_PLOTS)
+endif()
+
 # evograsp: the desktop application (Qt5 + SoQt), only when the ui layer is in the tree.
 if(TARGET evograsp_ui)
   add_executable(evograsp gui/main.cpp)

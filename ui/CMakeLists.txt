@@ -22,6 +22,12 @@ target_link_libraries(evograsp_ui
          nlohmann_json::nlohmann_json
   PRIVATE evograsp_warnings)
 
+# Line charts to PNG for evograsp-cli compare: Qt Charts alone (no SoQt, no OpenGL widgets), so
+# the headless CLI links it without the desktop layer.
+add_library(evograsp_plot STATIC ComparisonPlot.cpp)
+target_include_directories(evograsp_plot PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/..")
+target_link_libraries(evograsp_plot PUBLIC Qt5::Widgets Qt5::Charts PRIVATE evograsp_warnings)
+
 if(EVOGRASP_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

@@ -101,4 +101,11 @@ std::optional<std::vector<double>> CommandLine::numbers(const std::string& optio
   return values;
 }
 
+CommandLine CommandLine::without(const std::string& option) const {
+  CommandLine copy = *this;
+  copy.values_.erase(option);
+  copy.flags_.erase(option);
+  return copy;
+}
+
 }  // namespace evograsp::cli

@@ -34,6 +34,10 @@ class CommandLine {
   // A whitespace-separated list of numbers ("1 2 3"); nullopt when the option is absent.
   std::optional<std::vector<double>> numbers(const std::string& option) const;
 
+  // A copy without `option`, for a command that reads an option its own way before handing the
+  // rest to a shared parser (compare's per-planner --threads, say).
+  CommandLine without(const std::string& option) const;
+
  private:
   std::string command_;
   std::map<std::string, std::string> values_;

@@ -13,5 +13,6 @@ nlohmann::json runEnergy(const CommandLine& args);
 nlohmann::json runPlan(const CommandLine& args);
 nlohmann::json runQuality(const CommandLine& args);
 nlohmann::json runRender(const CommandLine& args);
+nlohmann::json runCompare(const CommandLine& args);
 
 }  // namespace evograsp::cli

@@ -12,7 +12,7 @@ std::set<std::string> planOptionNames() {
   return {"planner",  "population",  "generations", "steps",       "evaluations", "time-limit",
           "pc",       "pm",          "alpha",       "sampling",    "mutation",    "k-sigma",
           "seed",     "threads",     "energy",      "random",      "best-size",   "range",
-          "target-energy", "chains", "epoch-steps", "final-grasps", "refine-steps", "chain-steps"};
+          "target-energy", "chains", "epoch-steps", "final-grasps", "refine-steps", "chain-steps", "selection", "selection-start"};
 }
 
 namespace {
@@ -70,6 +70,8 @@ PlanRequest planRequestFromArgs(const CommandLine& args) {
   e.chains = static_cast<int>(args.integer("chains").value_or(e.chains));
   e.epoch_steps = args.integer("epoch-steps").value_or(e.epoch_steps);
   e.steps = args.integer("chain-steps").value_or(e.steps);
+  e.selection_fraction = args.number("selection").value_or(e.selection_fraction);
+  e.selection_start = args.number("selection-start").value_or(e.selection_start);
   return r;
 }
 

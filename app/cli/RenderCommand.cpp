@@ -9,6 +9,7 @@
 
 #include "app/cli/Commands.h"
 #include "app/cli/ProblemArgs.h"
+#include "app/cli/SizeArg.h"
 #include "core/Errors.h"
 #include "core/evaluation/PreGraspEvaluator.h"
 #include "core/kinematics/HandState.h"
@@ -18,22 +19,6 @@
 namespace evograsp::cli {
 
 namespace {
-
-// "--size 800x600".
-std::pair<int, int> parseSize(const std::string& text) {
-  const auto x = text.find_first_of("xX");
-  const auto digits = [](const std::string& s) {
-    return !s.empty() && s.size() <= 5 && s.find_first_not_of("0123456789") == std::string::npos;
-  };
-  const std::string w = x == std::string::npos ? "" : text.substr(0, x);
-  const std::string h = x == std::string::npos ? "" : text.substr(x + 1);
-  if (!digits(w) || !digits(h))
-    throw UsageError{"--size expects WIDTHxHEIGHT in pixels (e.g. 800x600), got '" + text + "'"};
-  const int width = std::stoi(w), height = std::stoi(h);
-  if (width < 16 || height < 16 || width > 8192 || height > 8192)
-    throw UsageError{"--size " + text + ": each side must be between 16 and 8192 pixels"};
-  return {width, height};
-}
 
 struct Placement {
   Eigen::Isometry3d X_OH = Eigen::Isometry3d::Identity();
@@ -147,7 +132,7 @@ nlohmann::json runRender(const CommandLine& args) {
   const std::string out = args.required("out");
   render::RenderOptions options;
   if (const auto size = args.get("size"))
-    std::tie(options.width, options.height) = parseSize(*size);
+    std::tie(options.width, options.height) = parseSize(*size, "size");
   // Mistakes that do not need the models are reported before the (slow) problem build.
   const std::filesystem::path out_dir = std::filesystem::absolute(out).parent_path();
   if (!std::filesystem::is_directory(out_dir))

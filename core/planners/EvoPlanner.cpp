@@ -19,6 +19,9 @@ void validate(const EvoParameters& p, const SearchSpace& space) {
   if (!(p.selection_fraction >= 0 && p.selection_fraction <= 0.5))
     fail("the selection fraction must be in [0, 0.5], got " +
          std::to_string(p.selection_fraction));
+  if (!(p.selection_start >= 0 && p.selection_start <= 1))
+    fail("the selection start must be a fraction of the steps in [0, 1], got " +
+         std::to_string(p.selection_start));
   if (!(p.k_start >= 0) || !(p.k_end > p.k_start))
     fail("the schedule needs 0 <= k_start < k_end, got " + std::to_string(p.k_start) + " and " +
          std::to_string(p.k_end));
@@ -244,7 +247,8 @@ PlanResult EvoPlanner::run(std::uint64_t seed, PlanObserver* observer, const Sto
     result.curves.record(result.evaluations, epoch_best, best_so_far);
     // Selection: the worst chains continue from the best chains' states.
     rank();
-    for (std::size_t i = 0; i < replaced; ++i) {
+    const bool selecting = static_cast<double>(done) >= P.selection_start * static_cast<double>(P.steps);
+    for (std::size_t i = 0; selecting && i < replaced; ++i) {
       AnnealingChain& worst = chains[order[M - 1 - i]];
       const AnnealingChain& good = chains[order[i]];
       worst.state = good.state;

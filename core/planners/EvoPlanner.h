@@ -18,11 +18,14 @@ enum class EvoStart {
 
 struct EvoParameters {
   int chains = 16;           // M annealing chains, the population
-  long steps = 3000;         // legal steps per chain
+  long steps = 5000;         // steps per chain
   long epoch_steps = 100;    // steps between selections (and snapshots)
   // At each selection the worst chains (this fraction of M, by current energy) restart from
   // copies of the best ones: the effort follows the good basins ("go with the winners").
   double selection_fraction = 0.25;
+  // Selection begins once this fraction of the steps is done: until then the chains explore
+  // on their own, so an early leader cannot pull every chain into its basin.
+  double selection_start = 0.5;
   // The chains' schedule: GraspIt!'s Ingber temperatures with the step counter running from
   // k_start to k_end over a chain's `steps` (GraspIt!'s own run spans 30,000 to 70,000).
   double k_start = 30000;

@@ -1,0 +1,77 @@
+#include "app/cli/CompareRun.h"
+
+#include <cmath>
+
+#include "core/planners/Planning.h"
+
+namespace evograsp::cli {
+
+namespace {
+
+void fillFromResult(const PlanResult& result, RunRow& row) {
+  row.measured = true;
+  if (!result.best.empty() && std::isfinite(result.best.front().energy))
+    row.best_energy = result.best.front().energy;
+  row.evaluations = result.evaluations;
+  row.seconds = result.seconds;
+  row.final_seconds = result.final_seconds;
+  row.final_grasps = static_cast<int>(result.final_grasps.size());
+  for (const RankedFinalGrasp& g : result.final_grasps)
+    row.force_closure_final += g.grasp.quality.force_closure ? 1 : 0;
+  row.stop_reason = toString(result.stop_reason);
+  row.curves = result.curves;
+}
+
+}  // namespace
+
+RunRow runComparisonRun(const RunSpec& spec, const SharedProblems::Loaded& pair,
+                        const PlanRequest& base, const StopToken& stop) {
+  RunRow row;
+  row.spec = spec;
+  if (!pair.problem) {
+    row.error = pair.error;
+    return row;
+  }
+  PlanRequest request = base;
+  request.planner = spec.planner;
+  request.seed = spec.seed;
+  request.threads = spec.threads;
+  try {
+    TimeCurveRecorder times;
+    const PlanResult result = plan(*pair.problem, *pair.space, request, &times, &stop);
+    fillFromResult(result, row);
+    row.time_curve = times.take();
+    // The seconds curve ends where the search did, holding its final best.
+    if (row.best_energy)
+      row.time_curve.push_back({result.seconds - result.final_seconds, *row.best_energy});
+    // A run cut short is no sample of the planner's budget, so it stays out of the statistics.
+    if (result.stop_reason == StopReason::StopRequested)
+      row.error = "interrupted before the end of its budget";
+  } catch (const std::exception& e) {
+    row.error = e.what();
+  }
+  return row;
+}
+
+nlohmann::json runRowJson(const RunRow& row, const ModelPair& pair) {
+  const auto orNull = [&](auto value) {
+    return row.measured ? nlohmann::json(value) : nlohmann::json(nullptr);
+  };
+  return {{"pair", pair.label()},
+          {"hand", pair.hand},
+          {"object", pair.object},
+          {"planner", row.spec.planner},
+          {"seed", row.spec.seed},
+          {"threads", row.spec.threads},
+          {"best_energy", row.best_energy ? nlohmann::json(*row.best_energy) : nullptr},
+          {"evaluations", orNull(row.evaluations)},
+          {"seconds", orNull(row.seconds)},
+          {"final_seconds", orNull(row.final_seconds)},
+          {"final_grasps", orNull(row.final_grasps)},
+          {"force_closure_final", orNull(row.force_closure_final)},
+          {"stop_reason",
+           row.stop_reason.empty() ? nlohmann::json(nullptr) : nlohmann::json(row.stop_reason)},
+          {"error", row.ok() ? nlohmann::json(nullptr) : nlohmann::json(row.error)}};
+}
+
+}  // namespace evograsp::cli

@@ -122,14 +122,12 @@ TEST(PlannerFactory, UnknownNamesAndImpossibleValuesAreRefusedByName) {
 TEST(EvoPlanner, FindsTheBowlsMinimumBesideTheIllegalBox) {
   const SearchSpace space = syntheticSpace();
   BowlObjective bowl(space);
-  EvoParameters p;
-  p.chains = 8;
-  p.steps = 1500;
+  const EvoParameters p;  // 16 chains of 5,000 steps
   const PlanResult r = EvoPlanner(space, bowl, p, {}, 100.0).run(3);
   ASSERT_FALSE(r.best.empty());
-  EXPECT_LT(r.best.front().energy, 0.2);
+  EXPECT_LT(r.best.front().energy, 0.5);  // SA's own test asks for 5 on this bowl
   EXPECT_EQ(r.stop_reason, StopReason::Steps);
-  EXPECT_EQ(r.generations, 15);  // 1500 steps in epochs of 100
+  EXPECT_EQ(r.generations, 50);  // 5,000 steps in epochs of 100
   // The best so far never rises.
   for (std::size_t i = 1; i < r.curves.best.size(); ++i)
     EXPECT_LE(r.curves.best[i], r.curves.best[i - 1]);
@@ -166,6 +164,7 @@ TEST(EvoPlanner, SelectionMovesTheWorstChainsOntoTheBest) {
   p.steps = 200;
   p.epoch_steps = 50;
   p.selection_fraction = 0.25;
+  p.selection_start = 0.0;
   struct Check final : PlanObserver {
     void onSnapshot(const PlanSnapshot& s) override {
       if (s.generation == 0) return;

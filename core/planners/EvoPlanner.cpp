@@ -6,7 +6,6 @@
 
 #include "core/Errors.h"
 #include "core/parallel/ThreadPool.h"
-#include "core/planners/GeneticPlanner.h"
 #include "core/planners/PlanSupport.h"
 
 namespace evograsp {
@@ -25,8 +24,6 @@ void validate(const EvoParameters& p, const SearchSpace& space) {
   if (!(p.k_start >= 0) || !(p.k_end > p.k_start))
     fail("the schedule needs 0 <= k_start < k_end, got " + std::to_string(p.k_start) + " and " +
          std::to_string(p.k_end));
-  if (p.start == EvoStart::Genetic && p.ga_generations < 1)
-    fail("a GA start needs at least one GA generation");
   if (p.max_initial_attempts < 1) fail("the initial draw limit must be positive");
   AnnealingParameters a = p.annealing;
   a.max_steps = a.k0 + 1;  // SA's own step budget does not apply here
@@ -96,27 +93,8 @@ PlanResult EvoPlanner::run(std::uint64_t seed, PlanObserver* observer, const Sto
     return result;
   };
 
-  // Starts.
-  if (P.start == EvoStart::Genetic) {
-    GeneticParameters g;
-    g.threads = P.threads;
-    g.random = P.random;
-    Termination t = termination_;
-    t.max_generations = P.ga_generations;
-    GeneticPlanner ga(space_, objective_, g, t, object_max_radius_);
-    const PlanResult first = ga.run(seed, nullptr, stop);
-    result.evaluations += first.evaluations;
-    result.illegal_repeats += first.illegal_repeats;
-    result.capped_repeats += first.capped_repeats;
-    result.parent_copies += first.parent_copies;
-    if (first.best.empty()) return finish(first.stop_reason);
-    for (std::size_t c = 0; c < M; ++c) {
-      const ScoredState& s = first.best[c % first.best.size()];
-      chains[c].state = s.state;
-      chains[c].energy = s.energy;
-      lists[c].offer(s.energy, s.state.data());
-    }
-  } else {
+  // Starts: each chain from its own uniformly random legal state.
+  {
     std::atomic<bool> impossible{false};
     std::vector<long> repeats(M, 0);
     pool.parallelFor(

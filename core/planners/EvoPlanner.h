@@ -10,12 +10,6 @@
 
 namespace evograsp {
 
-// How the chains of the evolutionary annealer begin.
-enum class EvoStart {
-  Uniform,  // each chain from its own uniformly random legal state
-  Genetic,  // the thesis GA runs first (ga_generations); the chains start from its best list
-};
-
 struct EvoParameters {
   int chains = 16;           // M annealing chains, the population
   long steps = 5000;         // steps per chain
@@ -30,10 +24,8 @@ struct EvoParameters {
   // k_start to k_end over a chain's `steps` (GraspIt!'s own run spans 30,000 to 70,000).
   double k_start = 30000;
   double k_end = 70000;
-  EvoStart start = EvoStart::Uniform;
-  long ga_generations = 0;   // EvoStart::Genetic: thesis GA generations before the chains
   AnnealingParameters annealing;  // Ingber constants, neighbour tries, best-list settings
-  long max_initial_attempts = 100000;
+  long max_initial_attempts = 100000;  // uniform draws for each chain's legal start
   RandomKind random = RandomKind::LEcuyer;
   int threads = 1;  // <= 0: all hardware threads
 };

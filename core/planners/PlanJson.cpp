@@ -14,8 +14,6 @@ double numberOr(const nlohmann::json& j, double fallback) {
   return j.is_number() ? j.get<double>() : fallback;
 }
 
-const char* evoStartName(EvoStart s) { return s == EvoStart::Genetic ? "ga" : "uniform"; }
-
 }  // namespace
 
 nlohmann::json poseJson(const Eigen::Isometry3d& X) {
@@ -134,8 +132,6 @@ void evoJson(const EvoParameters& p, nlohmann::json& j) {
   j["selection_start"] = p.selection_start;
   j["k_start"] = p.k_start;
   j["k_end"] = p.k_end;
-  j["start"] = evoStartName(p.start);
-  j["ga_generations"] = p.ga_generations;
 }
 
 }  // namespace
@@ -191,11 +187,6 @@ PlanRequest planRequestFromJson(const std::string& planner, const nlohmann::json
   e.selection_start = j.value("selection_start", e.selection_start);
   e.k_start = j.value("k_start", e.k_start);
   e.k_end = j.value("k_end", e.k_end);
-  const std::string start = j.value("start", std::string(evoStartName(e.start)));
-  if (start != "uniform" && start != "ga")
-    throw InvalidArgument("parameters.start must be uniform or ga, got '" + start + "'");
-  e.start = start == "ga" ? EvoStart::Genetic : EvoStart::Uniform;
-  e.ga_generations = j.value("ga_generations", e.ga_generations);
   r.energy = j.value("energy", r.energy);
   const std::string random = j.value("random", std::string("lecuyer"));
   if (random != "lecuyer" && random != "xoshiro")

@@ -1,7 +1,10 @@
 // evograsp-cli energy and plan as scripts use them.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
+#include <set>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "support/TempDir.h"
@@ -141,6 +144,80 @@ TEST(CliPlan, ImpossibleParametersAreRefused) {
     EXPECT_FALSE(r.err.empty()) << b;
     EXPECT_TRUE(r.out.empty()) << b;
   }
+}
+
+}  // namespace
+}  // namespace evograsp
+
+namespace evograsp {
+namespace {
+
+// A short evo plan on the built-in models; its final grasps as the CLI prints them.
+nlohmann::json builtInPlanWithFinalGrasps(const std::string& out) {
+  const auto r = test::runCommand(test::cliPath().string() +
+                                  " plan --hand barrett --object glass --seed 2 --chains 4"
+                                  " --chain-steps 600 --threads 2 --final-grasps 4 --out " +
+                                  out);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  return nlohmann::json::parse(r.out);
+}
+
+TEST(CliPlan, FinalGraspsAreRankedDistinctAndRescoredByQuality) {
+  test::TempDir dir;
+  const auto j = builtInPlanWithFinalGrasps((dir.path() / "plan.json").string());
+  ASSERT_EQ(j["planner"], "evo");
+  const auto& finals = j["final_grasps"];
+  ASSERT_FALSE(finals.empty());
+  EXPECT_LE(finals.size(), 4u);
+  EXPECT_GE(j["seconds"].get<double>(), j["final_seconds"].get<double>());
+  std::set<int> indices;
+  for (std::size_t i = 0; i < finals.size(); ++i) {
+    const auto& g = finals[i];
+    for (const char* field : {"rank", "best_index", "pose", "dofs", "contacts", "epsilon",
+                              "volume", "force_closure", "energy", "state"})
+      ASSERT_TRUE(g.contains(field)) << field;
+    EXPECT_EQ(g["rank"], static_cast<int>(i) + 1);
+    if (i > 0) {
+      EXPECT_LE(finals[i - 1]["energy"].get<double>(), g["energy"].get<double>());
+    }
+    const int index = g["best_index"];
+    ASSERT_GE(index, 0);
+    ASSERT_LT(index, static_cast<int>(j["best"].size()));
+    EXPECT_TRUE(indices.insert(index).second) << "two final grasps from one best entry";
+    // Force closure means ε > 0; anything else scores ε = −1.
+    EXPECT_EQ(g["force_closure"].get<bool>(), g["epsilon"].get<double>() > 0);
+
+    // `quality` of the same pre-grasp state scores the grasp identically.
+    std::ostringstream state;
+    state.precision(17);
+    for (const auto& v : g["state"]) state << v.get<double>() << " ";
+    const auto q = test::runCommand(test::cliPath().string() +
+                                    " quality --hand barrett --object glass --state '" +
+                                    state.str() + "'");
+    ASSERT_EQ(q.exit_code, 0) << q.err;
+    const auto quality = nlohmann::json::parse(q.out);
+    EXPECT_EQ(quality["epsilon"], g["epsilon"]);
+    EXPECT_EQ(quality["volume"], g["volume"]);
+    EXPECT_EQ(quality["force_closure"], g["force_closure"]);
+    EXPECT_EQ(quality["energy"], g["energy"]);
+    EXPECT_EQ(quality["contacts"].size(), g["contacts"].size());
+    EXPECT_EQ(quality["pose"], g["pose"]);
+  }
+  // Distinct pre-grasps: every two differ by more than 10 mm or 10° in hand pose.
+  for (std::size_t a = 0; a < finals.size(); ++a)
+    for (std::size_t b = a + 1; b < finals.size(); ++b) {
+      const auto pose = [&](std::size_t i) {
+        return j["best"][finals[i]["best_index"].get<int>()]["pose"];
+      };
+      const auto ta = pose(a)["t_mm"], tb = pose(b)["t_mm"];
+      double d2 = 0, dot = 0;
+      for (int k = 0; k < 3; ++k)
+        d2 += std::pow(ta[k].get<double>() - tb[k].get<double>(), 2);
+      for (int k = 0; k < 4; ++k)
+        dot += pose(a)["q_wxyz"][k].get<double>() * pose(b)["q_wxyz"][k].get<double>();
+      const double angle = 2 * std::acos(std::min(1.0, std::abs(dot)));
+      EXPECT_TRUE(std::sqrt(d2) > 10.0 || angle > 10.0 * M_PI / 180.0) << a << " " << b;
+    }
 }
 
 }  // namespace

@@ -813,9 +813,25 @@ def spray_bottle_mesh():
     return Mesh().add(body).add(head).add(nozzle).add(trigger)
 
 
+def frustum_box(bottom, top, height):
+    """A box whose flat faces taper from half-sizes `bottom` to `top`: 8 corners, 12 triangles."""
+    (bx, by), (tx, ty) = bottom, top
+    verts = [(-bx, -by, 0.0), (bx, -by, 0.0), (bx, by, 0.0), (-bx, by, 0.0),
+             (-tx, -ty, height), (tx, -ty, height), (tx, ty, height), (-tx, ty, height)]
+    faces = [(0, 2, 1), (0, 3, 2), (4, 5, 6), (4, 6, 7)]
+    for i in range(4):
+        j = (i + 1) % 4
+        faces += [(i, j, j + 4), (i, j + 4, i + 4)]
+    return Mesh(verts, faces)
+
+
 def generate_objects():
+    # box and tapered_box: flat faces only, where a final-grasp search has no curvature to
+    # slide along (the planners' test objects; not in the thesis).
     objs = [("glass", glass_mesh(), 200.0), ("bottle", bottle_mesh(), 400.0),
-            ("mug", mug_mesh(), 300.0), ("spray_bottle", spray_bottle_mesh(), 500.0)]
+            ("mug", mug_mesh(), 300.0), ("spray_bottle", spray_bottle_mesh(), 500.0),
+            ("box", frustum_box((35.0, 25.0), (35.0, 25.0), 140.0), 300.0),
+            ("tapered_box", frustum_box((40.0, 30.0), (24.0, 18.0), 140.0), 250.0)]
     for name, mesh, mass in objs:
         mesh = to_up_axis(centre_vertically(mesh))
         write_off("objects/%s.off" % name, mesh)

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The README's main job after a build: the GUI on the Barrett hand and the glass with the
-# thesis defaults when a display exists; otherwise (ssh, CI, containers) the same plan headless:
-# the GA with the thesis defaults, its result as JSON, and the best pre-grasp drawn to a PNG.
+# default planner when a display exists; otherwise (ssh, CI, containers) the same plan headless:
+# its result as JSON (best pre-grasps and final grasps), and the best pre-grasp drawn to a PNG.
 # Run from the repository root; BUILD_DIR overrides build/.
 set -euo pipefail
 build="${BUILD_DIR:-build}"

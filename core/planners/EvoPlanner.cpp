@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <functional>
 #include <numeric>
 
 #include "core/Errors.h"
@@ -57,6 +58,61 @@ BestList mergedBest(const SearchSpace& space, double radius, const AnnealingPara
   for (const BestList& list : lists)
     for (const ScoredState& s : list.entries()) merged.offer(s.energy, s.state.data());
   return merged;
+}
+
+// Chain steps [done, done + length) of a run of `steps`: GraspIt!'s neighbours and Metropolis
+// acceptance at the temperatures of the compressed schedule. An iteration whose neighbour tries
+// all collide leaves the chain where it is. Returns false when `interrupted` said so.
+bool advanceChain(AnnealingChain& ch, BestList& list, const SearchSpace& space,
+                  Objective& objective, int worker, const EvoParameters& P, const double* J,
+                  long done, long length, Rng& rng, const std::function<bool()>& interrupted) {
+  const AnnealingParameters& A = P.annealing;
+  ch.evaluations = ch.illegal = 0;
+  ch.epoch_best = std::numeric_limits<double>::infinity();
+  for (long s = 0; s < length; ++s) {
+    if ((s & 15) == 15 && interrupted()) return false;
+    const double k = P.k_start + (P.k_end - P.k_start) * static_cast<double>(done + s) /
+                                     static_cast<double>(P.steps);
+    const double T_y = annealingTemperature(A.t0, A.yc, A.ydims, k) * A.neighbour_adjust;
+    Evaluation ev;
+    for (int attempt = 0; attempt < A.neighbour_tries && !ev.legal; ++attempt) {
+      annealingNeighbour(space, J, T_y, ch.state.data(), ch.candidate.data(), rng);
+      ev = objective.evaluate(ch.candidate.data(), worker);
+      if (!ev.legal) ++ch.illegal;
+    }
+    if (!ev.legal) continue;
+    ++ch.evaluations;
+    ch.epoch_best = std::min(ch.epoch_best, ev.energy);
+    const double T_h = annealingTemperature(A.t0, A.hc, A.hdims, k);
+    if (annealingAccepts(ch.energy, ev.energy, A.error_adjust, T_h, rng)) {
+      ch.state.swap(ch.candidate);
+      ch.energy = ev.energy;
+      list.offer(ch.energy, ch.state.data());
+    }
+  }
+  return true;
+}
+
+// The chains' indices, best current energy first (ties by index).
+void rankChains(const std::vector<AnnealingChain>& chains, std::vector<std::size_t>& order) {
+  order.resize(chains.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return chains[a].energy < chains[b].energy;
+  });
+}
+
+// The `replaced` worst chains continue from the states of the as many best ones.
+void selectChains(std::vector<AnnealingChain>& chains, std::vector<std::size_t>& order,
+                  std::size_t replaced) {
+  rankChains(chains, order);
+  const std::size_t M = chains.size();
+  for (std::size_t i = 0; i < replaced; ++i) {
+    AnnealingChain& worst = chains[order[M - 1 - i]];
+    const AnnealingChain& good = chains[order[i]];
+    worst.state = good.state;
+    worst.energy = good.energy;
+  }
 }
 
 }  // namespace
@@ -128,11 +184,6 @@ PlanResult EvoPlanner::run(std::uint64_t seed, PlanObserver* observer, const Sto
 
   SnapshotPublisher publisher(observer, dim);
   std::vector<std::size_t> order(M);
-  const auto rank = [&] {
-    std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(),
-                     [&](std::size_t a, std::size_t b) { return chains[a].energy < chains[b].energy; });
-  };
   const auto publish = [&](long epoch) {
     if (!publisher.active()) return;
     PlanSnapshot& s = publisher.snapshot;
@@ -142,7 +193,7 @@ PlanResult EvoPlanner::run(std::uint64_t seed, PlanObserver* observer, const Sto
       s.population.insert(s.population.end(), c.state.begin(), c.state.end());
       s.energies.push_back(c.energy);
     }
-    rank();
+    rankChains(chains, order);
     s.elitists.assign(order.begin(), order.begin() + static_cast<long>(std::min<std::size_t>(2, M)));
     publisher.publish(epoch, result, best_so_far, clock.elapsed(),
                       mergedBest(space_, object_max_radius_, A, lists));
@@ -176,36 +227,10 @@ PlanResult EvoPlanner::run(std::uint64_t seed, PlanObserver* observer, const Sto
         M,
         [&](std::size_t b, std::size_t e, int w) {
           for (std::size_t c = b; c < e && !aborted; ++c) {
-            AnnealingChain& ch = chains[c];
             Rng rng = Rng::stream(seed, P.random, static_cast<std::uint64_t>(epoch), c);
-            ch.evaluations = ch.illegal = 0;
-            ch.epoch_best = std::numeric_limits<double>::infinity();
-            for (long s = 0; s < length; ++s) {
-              if ((s & 15) == 15 && outOfTime()) {
-                aborted = true;
-                return;
-              }
-              const double k = P.k_start + (P.k_end - P.k_start) * static_cast<double>(done + s) /
-                                               static_cast<double>(P.steps);
-              const double T_y =
-                  annealingTemperature(A.t0, A.yc, A.ydims, k) * A.neighbour_adjust;
-              Evaluation ev;
-              for (int attempt = 0; attempt < A.neighbour_tries && !ev.legal; ++attempt) {
-                annealingNeighbour(space_, J.data(), T_y, ch.state.data(), ch.candidate.data(),
-                                   rng);
-                ev = objective_.evaluate(ch.candidate.data(), w);
-                if (!ev.legal) ++ch.illegal;
-              }
-              if (!ev.legal) continue;  // every try collided: the chain stays where it is
-              ++ch.evaluations;
-              ch.epoch_best = std::min(ch.epoch_best, ev.energy);
-              const double T_h = annealingTemperature(A.t0, A.hc, A.hdims, k);
-              if (annealingAccepts(ch.energy, ev.energy, A.error_adjust, T_h, rng)) {
-                ch.state.swap(ch.candidate);
-                ch.energy = ev.energy;
-                lists[c].offer(ch.energy, ch.state.data());
-              }
-            }
+            if (!advanceChain(chains[c], lists[c], space_, objective_, w, P, J.data(), done,
+                              length, rng, outOfTime))
+              aborted = true;
           }
         },
         1);
@@ -223,15 +248,8 @@ PlanResult EvoPlanner::run(std::uint64_t seed, PlanObserver* observer, const Sto
     for (const AnnealingChain& c : chains) best_so_far = std::min(best_so_far, c.energy);
     best_so_far = std::min(best_so_far, epoch_best);
     result.curves.record(result.evaluations, epoch_best, best_so_far);
-    // Selection: the worst chains continue from the best chains' states.
-    rank();
-    const bool selecting = static_cast<double>(done) >= P.selection_start * static_cast<double>(P.steps);
-    for (std::size_t i = 0; selecting && i < replaced; ++i) {
-      AnnealingChain& worst = chains[order[M - 1 - i]];
-      const AnnealingChain& good = chains[order[i]];
-      worst.state = good.state;
-      worst.energy = good.energy;
-    }
+    if (static_cast<double>(done) >= P.selection_start * static_cast<double>(P.steps))
+      selectChains(chains, order, replaced);
     publish(epoch);
   }
   result.generations = epoch;

@@ -12,7 +12,7 @@ std::set<std::string> planOptionNames() {
   return {"planner",  "population",  "generations", "steps",       "evaluations", "time-limit",
           "pc",       "pm",          "alpha",       "sampling",    "mutation",    "k-sigma",
           "seed",     "threads",     "energy",      "random",      "best-size",   "range",
-          "target-energy", "chains", "epoch-steps", "final-grasps", "refine-steps", "chain-steps", "selection", "selection-start"};
+          "target-energy", "chains", "epoch-steps", "final-grasps", "refine-steps", "chain-steps", "selection", "selection-start", "final-candidates"};
 }
 
 namespace {
@@ -55,6 +55,9 @@ PlanRequest planRequestFromArgs(const CommandLine& args) {
   const long finals = args.integer("final-grasps").value_or(r.final_stage.count);
   if (finals < 0) throw InvalidArgument("--final-grasps must not be negative");
   r.final_stage.count = static_cast<int>(finals);
+  const long candidates = args.integer("final-candidates").value_or(0);
+  if (candidates < 0) throw InvalidArgument("--final-candidates must not be negative");
+  r.final_stage.candidates = static_cast<int>(candidates);
   r.final_stage.refine_steps = args.integer("refine-steps").value_or(r.final_stage.refine_steps);
   if (r.final_stage.refine_steps < 0) throw InvalidArgument("--refine-steps must not be negative");
 

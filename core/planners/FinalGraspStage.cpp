@@ -21,10 +21,10 @@ bool distinct(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b,
 }  // namespace
 
 std::vector<int> distinctEntries(const SearchSpace& space, const std::vector<ScoredState>& best,
-                                 const FinalStageOptions& options) {
+                                 const FinalStageOptions& options, int count) {
   std::vector<int> chosen;
   std::vector<Eigen::Isometry3d> poses;
-  for (std::size_t i = 0; i < best.size() && static_cast<int>(chosen.size()) < options.count;
+  for (std::size_t i = 0; i < best.size() && static_cast<int>(chosen.size()) < count;
        ++i) {
     if (static_cast<int>(best[i].state.size()) != space.size()) continue;
     const Eigen::Isometry3d pose = space.handPose(best[i].state.data());
@@ -81,41 +81,58 @@ std::vector<RankedFinalGrasp> finalGraspsOf(const GraspProblem& problem, const S
   if (options.count < 0) throw InvalidArgument("final grasps: the count k must not be negative");
   if (options.refine_steps < 0)
     throw InvalidArgument("final grasps: refinement steps must not be negative");
-  const std::vector<int> chosen = distinctEntries(space, best, options);
+  if (options.candidates != 0 && options.candidates < options.count)
+    throw InvalidArgument("final grasps: the candidates (" + std::to_string(options.candidates) +
+                          ") must be at least the count k (" + std::to_string(options.count) + ")");
+  const int candidates = options.candidates > 0 ? options.candidates : 2 * options.count;
+  const std::vector<int> chosen = distinctEntries(space, best, options, candidates);
   std::vector<RankedFinalGrasp> out(chosen.size());
   if (chosen.empty()) return out;
   std::vector<EvaluationScratch> scratch = makeScratch(problem, pool.size());
   std::vector<GraspWrenchSpace> wrench_spaces(static_cast<std::size_t>(pool.size()));
   FinalGraspObjective objective(problem);
   objective.prepare(pool.size());
-  pool.parallelFor(
-      chosen.size(),
-      [&](std::size_t b, std::size_t e, int w) {
-        const auto wi = static_cast<std::size_t>(w);
-        Eigen::VectorXd dofs(problem.hand().dofCount());
-        for (std::size_t i = b; i < e; ++i) {
-          RankedFinalGrasp& g = out[i];
-          g.best_index = chosen[i];
-          g.state = best[static_cast<std::size_t>(chosen[i])].state;
-          const auto close = [&] {
-            g.pre_grasp_energy = evaluateState(problem, g.state.data(), scratch[wi]).energy;
-            space.dofValues(g.state.data(), dofs);
-            g.grasp = evaluateFinalGrasp(problem, space.handPose(g.state.data()), dofs,
-                                         options.grasp, scratch[wi], wrench_spaces[wi]);
-          };
-          close();
-          // Only a pre-grasp that does not close into force closure is refined.
-          if (options.refine_steps > 0 && !g.grasp.quality.force_closure) {
-            Rng rng = Rng::stream(seed, random, 0xF1A1, i);
-            g.state = refined(space, objective, w, g.state, options, rng);
-            close();
+  const auto anyClosure = [&] {
+    return std::any_of(out.begin(), out.end(), [](const RankedFinalGrasp& g) {
+      return g.grasp.quality.force_closure;
+    });
+  };
+  // Round 0 closes every candidate and refines those without force closure; while none has
+  // it, further rounds refine them on from where they are (bounded by refine_rounds).
+  for (int round = 0; round <= options.refine_rounds && (round == 0 || !anyClosure()); ++round) {
+    pool.parallelFor(
+        chosen.size(),
+        [&](std::size_t b, std::size_t e, int w) {
+          const auto wi = static_cast<std::size_t>(w);
+          Eigen::VectorXd dofs(problem.hand().dofCount());
+          for (std::size_t i = b; i < e; ++i) {
+            RankedFinalGrasp& g = out[i];
+            const auto close = [&] {
+              g.pre_grasp_energy = evaluateState(problem, g.state.data(), scratch[wi]).energy;
+              space.dofValues(g.state.data(), dofs);
+              g.grasp = evaluateFinalGrasp(problem, space.handPose(g.state.data()), dofs,
+                                           options.grasp, scratch[wi], wrench_spaces[wi]);
+            };
+            if (round == 0) {
+              g.best_index = chosen[i];
+              g.state = best[static_cast<std::size_t>(chosen[i])].state;
+              close();
+            }
+            if (options.refine_steps > 0 && !g.grasp.quality.force_closure) {
+              Rng rng = Rng::stream(seed, random, 0xF1A1 + static_cast<std::uint64_t>(round), i);
+              g.state = refined(space, objective, w, g.state, options, rng);
+              close();
+            }
           }
-        }
-      },
-      1);
+        },
+        1);
+    if (options.refine_steps == 0) break;
+  }
   std::stable_sort(out.begin(), out.end(), [](const RankedFinalGrasp& a, const RankedFinalGrasp& b) {
     return a.grasp.energy < b.grasp.energy;
   });
+  if (out.size() > static_cast<std::size_t>(options.count))
+    out.resize(static_cast<std::size_t>(options.count));
   for (std::size_t i = 0; i < out.size(); ++i) out[i].rank = static_cast<int>(i) + 1;
   return out;
 }

@@ -11,7 +11,12 @@ namespace evograsp {
 class ThreadPool;
 
 struct FinalStageOptions {
-  int count = 5;  // k: pre-grasps carried through, 0 turns the stage off
+  int count = 5;  // k: final grasps reported, 0 turns the stage off
+  // Distinct pre-grasps carried through, best first; the k best final grasps among them are
+  // reported. More candidates than k give a plan whose first pre-grasps close badly a second
+  // chance at force closure.
+  // 0 means twice k.
+  int candidates = 0;
   // Two pre-grasps are distinct when their hand poses are farther apart than this in position
   // or in angle; of close ones only the better (earlier in the best list) is carried through.
   double min_distance_mm = 10.0;
@@ -23,13 +28,16 @@ struct FinalStageOptions {
   // around the object. 0 steps reports the pre-grasps as they
   // are. The schedule is GraspIt!'s late one, k_start to k_end.
   long refine_steps = 60;
+  // While no candidate has force closure, up to this many more rounds of refine_steps each.
+  int refine_rounds = 3;
   double refine_k_start = 50000;
   double refine_k_end = 70000;
   FinalGraspOptions grasp;  // the `quality` command's defaults
 };
 
-// The first `count` distinct entries of `best` (sorted best first) in `space`, refined, approached,
-// closed and scored on the pool, ranked by Q_final (ties keep the best-list order). Refinement i
+// The first `candidates` distinct entries of `best` (sorted best first) in `space`, refined,
+// approached, closed and scored on the pool; the `count` best by Q_final (ties keep the
+// best-list order). Refinement i
 // draws from its own stream of `seed`, so the result is the same at any thread count; each grasp
 // is what `evograsp-cli quality` gives for its pre-grasp state.
 std::vector<RankedFinalGrasp> finalGraspsOf(const GraspProblem& problem, const SearchSpace& space,
@@ -37,8 +45,8 @@ std::vector<RankedFinalGrasp> finalGraspsOf(const GraspProblem& problem, const S
                                             const FinalStageOptions& options, std::uint64_t seed,
                                             RandomKind random, ThreadPool& pool);
 
-// The indices into `best` that the stage would carry through.
+// The indices of the first `count` entries of `best` that are distinct from every earlier one.
 std::vector<int> distinctEntries(const SearchSpace& space, const std::vector<ScoredState>& best,
-                                 const FinalStageOptions& options);
+                                 const FinalStageOptions& options, int count);
 
 }  // namespace evograsp

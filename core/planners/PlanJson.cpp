@@ -157,6 +157,8 @@ nlohmann::json planParametersJson(const PlanRequest& r, const SearchSpace& space
   j["best_size"] = r.best_list_size;
   j["final_grasps"] = r.final_stage.count;
   j["refine_steps"] = r.final_stage.refine_steps;
+  j["final_candidates"] = r.final_stage.candidates > 0 ? r.final_stage.candidates
+                                                       : 2 * r.final_stage.count;
   nlohmann::json ranges = nlohmann::json::object();
   for (const auto& v : space.ranges()) ranges[v.name] = {v.min, v.max};
   j["ranges"] = ranges;
@@ -198,6 +200,7 @@ PlanRequest planRequestFromJson(const std::string& planner, const nlohmann::json
   r.best_list_size = j.value("best_size", r.best_list_size);
   r.final_stage.count = j.value("final_grasps", r.final_stage.count);
   r.final_stage.refine_steps = j.value("refine_steps", r.final_stage.refine_steps);
+  r.final_stage.candidates = j.value("final_candidates", r.final_stage.candidates);
   return r;
 }
 

@@ -12,7 +12,7 @@ std::set<std::string> planOptionNames() {
   return {"planner",  "population",  "generations", "steps",       "evaluations", "time-limit",
           "pc",       "pm",          "alpha",       "sampling",    "mutation",    "k-sigma",
           "seed",     "threads",     "energy",      "random",      "best-size",   "range",
-          "target-energy", "chains", "epoch-steps", "final-grasps", "refine-steps", "chain-steps", "selection", "selection-start", "final-candidates"};
+          "target-energy", "chains", "epoch-steps", "final-grasps", "refine-steps", "chain-steps", "selection", "selection-start", "final-candidates", "late-chains"};
 }
 
 namespace {
@@ -75,6 +75,7 @@ PlanRequest planRequestFromArgs(const CommandLine& args) {
   e.steps = args.integer("chain-steps").value_or(e.steps);
   e.selection_fraction = args.number("selection").value_or(e.selection_fraction);
   e.selection_start = args.number("selection-start").value_or(e.selection_start);
+  e.late_chains = static_cast<int>(args.integer("late-chains").value_or(e.late_chains));
   return r;
 }
 

@@ -19,6 +19,9 @@ void validate(const EvoParameters& p, const SearchSpace& space) {
   if (!(p.selection_fraction >= 0 && p.selection_fraction <= 0.5))
     fail("the selection fraction must be in [0, 0.5], got " +
          std::to_string(p.selection_fraction));
+  if (p.late_chains < 0 || p.late_chains > p.chains)
+    fail("late chains must be between 0 (all) and the chains (" + std::to_string(p.chains) +
+         "), got " + std::to_string(p.late_chains));
   if (!(p.selection_start >= 0 && p.selection_start <= 1))
     fail("the selection start must be a fraction of the steps in [0, 1], got " +
          std::to_string(p.selection_start));
@@ -50,6 +53,7 @@ struct AnnealingChain {
   long evaluations = 0;  // this epoch's
   long illegal = 0;
   double epoch_best = std::numeric_limits<double>::infinity();
+  std::size_t list = 0;  // the best list this chain feeds (its index at the start)
 };
 
 BestList mergedBest(const SearchSpace& space, double radius, const AnnealingParameters& a,
@@ -115,6 +119,15 @@ void selectChains(std::vector<AnnealingChain>& chains, std::vector<std::size_t>&
   }
 }
 
+// Only the `count` best chains go on (in their ranked order); the others' best lists stay.
+void keepBestChains(std::vector<AnnealingChain>& chains, std::vector<std::size_t>& order,
+                    std::size_t count) {
+  rankChains(chains, order);
+  std::vector<AnnealingChain> kept;
+  for (std::size_t i = 0; i < count; ++i) kept.push_back(std::move(chains[order[i]]));
+  chains = std::move(kept);
+}
+
 }  // namespace
 
 PlanResult EvoPlanner::run(std::uint64_t seed, PlanObserver* observer, const StopToken* stop) {
@@ -136,6 +149,7 @@ PlanResult EvoPlanner::run(std::uint64_t seed, PlanObserver* observer, const Sto
     lists.emplace_back(space_, object_max_radius_, A.best_list_size, A.best_list_distance);
     chains[c].state.resize(static_cast<std::size_t>(dim));
     chains[c].candidate.resize(static_cast<std::size_t>(dim));
+    chains[c].list = c;
   }
   std::atomic<bool> aborted{false};
   const auto outOfTime = [&] {
@@ -194,13 +208,15 @@ PlanResult EvoPlanner::run(std::uint64_t seed, PlanObserver* observer, const Sto
       s.energies.push_back(c.energy);
     }
     rankChains(chains, order);
-    s.elitists.assign(order.begin(), order.begin() + static_cast<long>(std::min<std::size_t>(2, M)));
+    s.elitists.assign(order.begin(), order.begin() + static_cast<long>(std::min<std::size_t>(2, chains.size())));
     publisher.publish(epoch, result, best_so_far, clock.elapsed(),
                       mergedBest(space_, object_max_radius_, A, lists));
   };
   publish(0);
 
-  const auto replaced = static_cast<std::size_t>(P.selection_fraction * static_cast<double>(M));
+  const auto replacedOf = [&](std::size_t chain_count) {
+    return static_cast<std::size_t>(P.selection_fraction * static_cast<double>(chain_count));
+  };
   long done = 0;  // steps taken by every chain
   long epoch = 0;
   result.stop_reason = StopReason::Steps;
@@ -224,11 +240,11 @@ PlanResult EvoPlanner::run(std::uint64_t seed, PlanObserver* observer, const Sto
     ++epoch;
     const long length = std::min(P.epoch_steps, P.steps - done);
     pool.parallelFor(
-        M,
+        chains.size(),
         [&](std::size_t b, std::size_t e, int w) {
           for (std::size_t c = b; c < e && !aborted; ++c) {
             Rng rng = Rng::stream(seed, P.random, static_cast<std::uint64_t>(epoch), c);
-            if (!advanceChain(chains[c], lists[c], space_, objective_, w, P, J.data(), done,
+            if (!advanceChain(chains[c], lists[chains[c].list], space_, objective_, w, P, J.data(), done,
                               length, rng, outOfTime))
               aborted = true;
           }
@@ -248,8 +264,11 @@ PlanResult EvoPlanner::run(std::uint64_t seed, PlanObserver* observer, const Sto
     for (const AnnealingChain& c : chains) best_so_far = std::min(best_so_far, c.energy);
     best_so_far = std::min(best_so_far, epoch_best);
     result.curves.record(result.evaluations, epoch_best, best_so_far);
-    if (static_cast<double>(done) >= P.selection_start * static_cast<double>(P.steps))
-      selectChains(chains, order, replaced);
+    if (static_cast<double>(done) >= P.selection_start * static_cast<double>(P.steps)) {
+      if (P.late_chains > 0 && chains.size() > static_cast<std::size_t>(P.late_chains))
+        keepBestChains(chains, order, static_cast<std::size_t>(P.late_chains));
+      selectChains(chains, order, replacedOf(chains.size()));
+    }
     publish(epoch);
   }
   result.generations = epoch;

@@ -20,6 +20,9 @@ struct EvoParameters {
   // Selection begins once this fraction of the steps is done: until then the chains explore
   // on their own, so an early leader cannot pull every chain into its basin.
   double selection_start = 0.5;
+  // When selection begins only this many of the best chains go on (0: all of them): the late,
+  // cold phase refines a few basins and needs fewer chains than the exploration before it.
+  int late_chains = 0;
   // The chains' schedule: GraspIt!'s Ingber temperatures with the step counter running from
   // k_start to k_end over a chain's `steps` (GraspIt!'s own run spans 30,000 to 70,000).
   double k_start = 30000;

@@ -130,6 +130,7 @@ void evoJson(const EvoParameters& p, nlohmann::json& j) {
   j["epoch_steps"] = p.epoch_steps;
   j["selection_fraction"] = p.selection_fraction;
   j["selection_start"] = p.selection_start;
+  j["late_chains"] = p.late_chains;
   j["k_start"] = p.k_start;
   j["k_end"] = p.k_end;
 }
@@ -187,6 +188,7 @@ PlanRequest planRequestFromJson(const std::string& planner, const nlohmann::json
   e.epoch_steps = j.value("epoch_steps", e.epoch_steps);
   e.selection_fraction = j.value("selection_fraction", e.selection_fraction);
   e.selection_start = j.value("selection_start", e.selection_start);
+  e.late_chains = j.value("late_chains", e.late_chains);
   e.k_start = j.value("k_start", e.k_start);
   e.k_end = j.value("k_end", e.k_end);
   r.energy = j.value("energy", r.energy);

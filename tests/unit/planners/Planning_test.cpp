@@ -197,6 +197,32 @@ TEST(EvoPlanner, SelectionMovesTheWorstChainsOntoTheBest) {
   EXPECT_TRUE(independent.ok);
 }
 
+// From the start of selection only `late_chains` chains go on.
+TEST(EvoPlanner, LateChainsAreTheBestOnesAndOnlyThey) {
+  const SearchSpace space = syntheticSpace();
+  BowlObjective bowl(space);
+  EvoParameters p;
+  p.chains = 8;
+  p.late_chains = 3;
+  p.steps = 400;
+  p.epoch_steps = 50;
+  p.selection_start = 0.5;
+  struct Sizes final : PlanObserver {
+    void onSnapshot(const PlanSnapshot& s) override {
+      sizes.push_back(s.energies.size());
+    }
+    std::vector<std::size_t> sizes;
+  } observer;
+  const PlanResult r = EvoPlanner(space, bowl, p, {}, 100.0).run(4, &observer);
+  ASSERT_EQ(observer.sizes.size(), 9u);  // the start and 8 epochs
+  for (std::size_t e = 0; e < observer.sizes.size(); ++e)
+    EXPECT_EQ(observer.sizes[e], e < 4 ? 8u : 3u) << "epoch " << e;
+  // Fewer chains take fewer steps: 8 × 200 + 3 × 200 legal steps at most, plus the starts.
+  EXPECT_LE(r.evaluations, 8 + 8 * 200 + 3 * 200);
+  p.late_chains = 9;
+  EXPECT_THROW(EvoPlanner(space, bowl, p, {}, 100.0), InvalidArgument);
+}
+
 TEST(EvoPlanner, StopRequestAndLimitsKeepWhatWasFound) {
   const SearchSpace space = syntheticSpace();
   BowlObjective slow(space, 50.0);

@@ -9,9 +9,9 @@
 
 #include "core/evaluation/StateSampler.h"
 #include "core/grasp/FinalGrasp.h"
-#include "core/planners/FinalGraspObjective.h"
 #include "core/io/HandLoader.h"
 #include "core/io/ObjectLoader.h"
+#include "core/planners/FinalGraspObjective.h"
 
 namespace fs = std::filesystem;
 using namespace evograsp;

@@ -31,7 +31,8 @@ PlannerKind parsePlannerName(const std::string& name) {
 Termination PlannerSettings::termination() const {
   Termination t;
   // Generations count GA generations and evo epochs; SA's counter end is its own parameter.
-  if (planner == PlannerKind::Genetic || planner == PlannerKind::Evo) t.max_generations = generations;
+  if (planner == PlannerKind::Genetic || planner == PlannerKind::Evo)
+    t.max_generations = generations;
   if (planner == PlannerKind::Annealing) t.max_steps = sa_steps;
   t.max_evaluations = max_evaluations;
   t.time_limit_s = time_limit_s;

@@ -6,8 +6,8 @@
 
 #include "core/planners/AnnealingPlanner.h"
 #include "core/planners/GeneticPlanner.h"
-#include "core/planners/PlanTypes.h"
 #include "core/planners/PlanRequest.h"
+#include "core/planners/PlanTypes.h"
 #include "core/planners/RandomPlanner.h"
 
 namespace evograsp::ui {

@@ -9,10 +9,34 @@
 namespace evograsp::cli {
 
 std::set<std::string> planOptionNames() {
-  return {"planner",  "population",  "generations", "steps",       "evaluations", "time-limit",
-          "pc",       "pm",          "alpha",       "sampling",    "mutation",    "k-sigma",
-          "seed",     "threads",     "energy",      "random",      "best-size",   "range",
-          "target-energy", "chains", "epoch-steps", "final-grasps", "refine-steps", "chain-steps", "selection", "selection-start", "final-candidates", "late-chains"};
+  return {"planner",
+          "population",
+          "generations",
+          "steps",
+          "evaluations",
+          "time-limit",
+          "pc",
+          "pm",
+          "alpha",
+          "sampling",
+          "mutation",
+          "k-sigma",
+          "seed",
+          "threads",
+          "energy",
+          "random",
+          "best-size",
+          "range",
+          "target-energy",
+          "chains",
+          "epoch-steps",
+          "final-grasps",
+          "refine-steps",
+          "chain-steps",
+          "selection",
+          "selection-start",
+          "final-candidates",
+          "late-chains"};
 }
 
 namespace {

@@ -48,10 +48,9 @@ nlohmann::json runPlan(const CommandLine& args) {
   const nlohmann::json out = planResultJson(result, r, *problem, space);
   int closures = 0;
   for (const RankedFinalGrasp& g : result.final_grasps) closures += g.grasp.quality.force_closure;
-  std::cerr << "done: " << result.evaluations << " evaluations in " << result.seconds
-            << " s, best " << (result.best.empty() ? 0.0 : result.best[0].energy) << ", "
-            << closures << " of " << result.final_grasps.size()
-            << " final grasps in force closure\n";
+  std::cerr << "done: " << result.evaluations << " evaluations in " << result.seconds << " s, best "
+            << (result.best.empty() ? 0.0 : result.best[0].energy) << ", " << closures << " of "
+            << result.final_grasps.size() << " final grasps in force closure\n";
   if (const auto file = args.get("out")) {
     std::ofstream f(*file);
     if (!f) throw Error(*file + ": cannot write the plan result");

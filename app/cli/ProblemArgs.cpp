@@ -42,7 +42,8 @@ Eigen::Isometry3d parsePose(const CommandLine& args, const std::string& option) 
     throw InvalidArgument("--" + option + " needs 7 values 'tx ty tz qw qx qy qz', got " +
                           std::to_string(v.size()));
   for (double x : v)
-    if (!std::isfinite(x)) throw InvalidArgument("--" + option + " has a non-finite value: " + describe(v));
+    if (!std::isfinite(x))
+      throw InvalidArgument("--" + option + " has a non-finite value: " + describe(v));
   Eigen::Quaterniond q(v[3], v[4], v[5], v[6]);
   const double norm = q.norm();
   if (std::abs(norm - 1.0) > 1e-3)
@@ -54,7 +55,8 @@ Eigen::Isometry3d parsePose(const CommandLine& args, const std::string& option) 
   return X;
 }
 
-Eigen::VectorXd parseDofs(const CommandLine& args, const HandModel& hand, const std::string& option) {
+Eigen::VectorXd parseDofs(const CommandLine& args, const HandModel& hand,
+                          const std::string& option) {
   const auto v = *args.numbers(option);
   if (static_cast<int>(v.size()) != hand.dofCount())
     throw InvalidArgument("--" + option + " needs " + std::to_string(hand.dofCount()) +
@@ -63,8 +65,10 @@ Eigen::VectorXd parseDofs(const CommandLine& args, const HandModel& hand, const 
   for (int i = 0; i < hand.dofCount(); ++i) {
     const Dof& dof = hand.dofs[static_cast<std::size_t>(i)];
     const double x = v[static_cast<std::size_t>(i)];
-    if (!std::isfinite(x)) throw InvalidArgument("--" + option + ": DOF " + std::to_string(i) + " is not finite");
-    // A hair of slack for values printed with limited precision (GraspIt!'s files give 2.513274123).
+    if (!std::isfinite(x))
+      throw InvalidArgument("--" + option + ": DOF " + std::to_string(i) + " is not finite");
+    // A hair of slack for values printed with limited precision (GraspIt!'s files
+    // give 2.513274123).
     const double slack = 1e-7 * std::max(1.0, std::abs(dof.max - dof.min));
     if (x < dof.min - slack || x > dof.max + slack) {
       std::ostringstream msg;

@@ -23,5 +23,4 @@ Eigen::VectorXd parseDofs(const CommandLine& args, const HandModel& hand,
 std::vector<double> parseState(const CommandLine& args, const SearchSpace& space,
                                const std::string& option = "state");
 
-
 }  // namespace evograsp::cli

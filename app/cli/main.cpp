@@ -13,11 +13,13 @@ const char* kUsage =
     "commands:\n"
     "  info --hand H [--object O] [--scale S]   describe a hand and/or object (built-in name or "
     "file)\n"
-    "  energy --hand H --object O (--state \"v...\" | --pose \"tx ty tz qw qx qy qz\" --dofs \"d...\")\n"
+    "  energy --hand H --object O (--state \"v...\" | --pose \"tx ty tz qw qx qy qz\" --dofs "
+    "\"d...\")\n"
     "         [--contacts]                      legality and contact energy Q_pre of one hand "
     "placement\n"
     "  plan --hand H --object O [--planner evo|ga|sa|random] [--population N] [--generations G]\n"
-    "       [--chains M] [--chain-steps S] [--epoch-steps E] [--selection F] [--selection-start F]\n"
+    "       [--chains M] [--chain-steps S] [--epoch-steps E] [--selection F] [--selection-start "
+    "F]\n"
     "       [--final-grasps K] [--refine-steps R]\n"
     "       [--steps S] [--evaluations E] [--time-limit SEC] [--pc P] [--pm P] [--alpha A]\n"
     "       [--sampling 1..6] [--mutation repeat|truncate] [--k-sigma K] [--seed S]\n"
@@ -26,11 +28,14 @@ const char* kUsage =
     "  quality --hand H --object O (--pose \"...\" --dofs \"...\" | --state \"...\")\n"
     "       [--no-approach] [--no-close] [--approach-mm D] [--point-contacts]\n"
     "                                           final grasp: approach, close, contacts, eps, nu\n"
-    "  render --hand H --object O [--pose \"tx ty tz qw qx qy qz\" --dofs \"d...\" | --state \"v...\" |\n"
-    "         --session PLAN.json] --out FILE.png [--size WxH] [--label TEXT] [--virtual-contacts]\n"
+    "  render --hand H --object O [--pose \"tx ty tz qw qx qy qz\" --dofs \"d...\" | --state "
+    "\"v...\" |\n"
+    "         --session PLAN.json] --out FILE.png [--size WxH] [--label TEXT] "
+    "[--virtual-contacts]\n"
     "                                           draw a hand placement to a PNG, no display needed\n"
     "  compare [--planners evo,sa] [--pairs default|builtin|FILE] [--seeds 1-10]\n"
-    "          [--threads T | --threads evo=2,sa=1] [--jobs J] [--cores C] [--out-dir compare-out]\n"
+    "          [--threads T | --threads evo=2,sa=1] [--jobs J] [--cores C] [--out-dir "
+    "compare-out]\n"
     "          [--plot-size 1000x700] [--scale S] [any plan option but --planner and --seed]\n"
     "                                           every planner x pair x seed: summary.csv/json,\n"
     "                                           runs.jsonl and mean-curve plots\n";
@@ -39,7 +44,9 @@ const char* kUsage =
 int main(int argc, char** argv) {
   using namespace evograsp::cli;
   using Runner = nlohmann::json (*)(const CommandLine&);
-  const std::map<std::string, Runner> commands = {{"info", &runInfo}, {"energy", &runEnergy}, {"plan", &runPlan}, {"quality", &runQuality}, {"render", &runRender}, {"compare", &runCompare}};
+  const std::map<std::string, Runner> commands = {{"info", &runInfo},     {"energy", &runEnergy},
+                                                  {"plan", &runPlan},     {"quality", &runQuality},
+                                                  {"render", &runRender}, {"compare", &runCompare}};
   try {
     const CommandLine args(argc, argv);
     if (args.command().empty() || args.command() == "help" || args.flag("help")) {

@@ -2,10 +2,10 @@
 
 #include <vector>
 
+#include "core/evaluation/PreGraspEvaluator.h"
 #include "core/grasp/ContactFinder.h"
 #include "core/grasp/GraspExecution.h"
 #include "core/grasp/GraspWrenchSpace.h"
-#include "core/evaluation/PreGraspEvaluator.h"
 
 namespace evograsp {
 

@@ -157,17 +157,12 @@ PlanResult AnnealingPlanner::run(std::uint64_t seed, PlanObserver* observer,
 
   result.stop_reason = StopReason::Steps;
   while (k < P.max_steps) {
-    if (termination_.max_evaluations > 0 && result.evaluations >= termination_.max_evaluations) {
-      result.stop_reason = StopReason::Evaluations;
-      break;
-    }
-    if (best_so_far <= termination_.target_energy) {
-      result.stop_reason = StopReason::TargetEnergy;
-      break;
-    }
-    if ((stop && stop->stopRequested()) ||
-        (termination_.time_limit_s > 0 && clock.elapsed() >= termination_.time_limit_s)) {
-      result.stop_reason = interruptedReason(stop);
+    const bool interrupted =
+        (stop && stop->stopRequested()) ||
+        (termination_.time_limit_s > 0 && clock.elapsed() >= termination_.time_limit_s);
+    if (const auto limit =
+            reachedLimit(termination_, -1, result.evaluations, best_so_far, interrupted, stop)) {
+      result.stop_reason = *limit;
       break;
     }
     const double kd = static_cast<double>(k);

@@ -3,23 +3,23 @@
 #include <cstdint>
 
 #include "core/planners/Objective.h"
-#include "core/planners/Planner.h"
 #include "core/planners/PlanTypes.h"
+#include "core/planners/Planner.h"
 #include "core/random/Random.h"
 
 namespace evograsp {
 
 // GraspIt!'s ANNEAL_DEFAULT schedule (graspit-notes §7.1).
 struct AnnealingParameters {
-  double yc = 7.0;   // neighbour temperature T_y = T0 exp(−YC k^(1/YDIMS))
-  double hc = 7.0;   // acceptance temperature T_h = T0 exp(−HC k^(1/HDIMS))
+  double yc = 7.0;  // neighbour temperature T_y = T0 exp(−YC k^(1/YDIMS))
+  double hc = 7.0;  // acceptance temperature T_h = T0 exp(−HC k^(1/HDIMS))
   int ydims = 8;
   int hdims = 8;
   double neighbour_adjust = 1.0;  // NBR_ADJ
   double error_adjust = 1e-6;     // ERR_ADJ
   double t0 = 1e6;
-  long k0 = 30000;         // the step counter starts here
-  long max_steps = 70000;  // and the run ends here: 40,000 counted iterations
+  long k0 = 30000;           // the step counter starts here
+  long max_steps = 70000;    // and the run ends here: 40,000 counted iterations
   int neighbour_tries = 11;  // illegal neighbours drawn per iteration before it fails
   long max_consecutive_failures = 100000;
   std::size_t best_list_size = 20;

@@ -17,8 +17,7 @@ void validate(const EvoParameters& p, const SearchSpace& space) {
   if (p.steps < 1) fail("steps per chain must be positive, got " + std::to_string(p.steps));
   if (p.epoch_steps < 1) fail("epoch steps must be positive, got " + std::to_string(p.epoch_steps));
   if (!(p.selection_fraction >= 0 && p.selection_fraction <= 0.5))
-    fail("the selection fraction must be in [0, 0.5], got " +
-         std::to_string(p.selection_fraction));
+    fail("the selection fraction must be in [0, 0.5], got " + std::to_string(p.selection_fraction));
   if (p.late_chains < 0 || p.late_chains > p.chains)
     fail("late chains must be between 0 (all) and the chains (" + std::to_string(p.chains) +
          "), got " + std::to_string(p.late_chains));
@@ -29,6 +28,7 @@ void validate(const EvoParameters& p, const SearchSpace& space) {
     fail("the schedule needs 0 <= k_start < k_end, got " + std::to_string(p.k_start) + " and " +
          std::to_string(p.k_end));
   if (p.max_initial_attempts < 1) fail("the initial draw limit must be positive");
+  requireNonZeroRanges(space, "evo");
   AnnealingParameters a = p.annealing;
   a.max_steps = a.k0 + 1;  // SA's own step budget does not apply here
   validate(a, space);
@@ -188,8 +188,7 @@ PlanResult EvoPlanner::run(std::uint64_t seed, PlanObserver* observer, const Sto
                             "itself or the object) in this search space");
     if (aborted) return finish(interruptedReason(stop));
     result.evaluations += static_cast<long>(M);
-    for (std::size_t c = 0; c < M; ++c)
-      lists[c].offer(chains[c].energy, chains[c].state.data());
+    for (std::size_t c = 0; c < M; ++c) lists[c].offer(chains[c].energy, chains[c].state.data());
   }
 
   double best_so_far = std::numeric_limits<double>::infinity();
@@ -208,7 +207,8 @@ PlanResult EvoPlanner::run(std::uint64_t seed, PlanObserver* observer, const Sto
       s.energies.push_back(c.energy);
     }
     rankChains(chains, order);
-    s.elitists.assign(order.begin(), order.begin() + static_cast<long>(std::min<std::size_t>(2, chains.size())));
+    s.elitists.assign(order.begin(),
+                      order.begin() + static_cast<long>(std::min<std::size_t>(2, chains.size())));
     publisher.publish(epoch, result, best_so_far, clock.elapsed(),
                       mergedBest(space_, object_max_radius_, A, lists));
   };
@@ -221,20 +221,9 @@ PlanResult EvoPlanner::run(std::uint64_t seed, PlanObserver* observer, const Sto
   long epoch = 0;
   result.stop_reason = StopReason::Steps;
   while (done < P.steps) {
-    if (termination_.max_generations > 0 && epoch >= termination_.max_generations) {
-      result.stop_reason = StopReason::Generations;
-      break;
-    }
-    if (termination_.max_evaluations > 0 && result.evaluations >= termination_.max_evaluations) {
-      result.stop_reason = StopReason::Evaluations;
-      break;
-    }
-    if (best_so_far <= termination_.target_energy) {
-      result.stop_reason = StopReason::TargetEnergy;
-      break;
-    }
-    if (outOfTime()) {
-      result.stop_reason = interruptedReason(stop);
+    if (const auto limit =
+            reachedLimit(termination_, epoch, result.evaluations, best_so_far, outOfTime(), stop)) {
+      result.stop_reason = *limit;
       break;
     }
     ++epoch;
@@ -244,8 +233,8 @@ PlanResult EvoPlanner::run(std::uint64_t seed, PlanObserver* observer, const Sto
         [&](std::size_t b, std::size_t e, int w) {
           for (std::size_t c = b; c < e && !aborted; ++c) {
             Rng rng = Rng::stream(seed, P.random, static_cast<std::uint64_t>(epoch), c);
-            if (!advanceChain(chains[c], lists[chains[c].list], space_, objective_, w, P, J.data(), done,
-                              length, rng, outOfTime))
+            if (!advanceChain(chains[c], lists[chains[c].list], space_, objective_, w, P, J.data(),
+                              done, length, rng, outOfTime))
               aborted = true;
           }
         },

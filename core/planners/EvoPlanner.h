@@ -4,16 +4,16 @@
 
 #include "core/planners/AnnealingPlanner.h"
 #include "core/planners/Objective.h"
-#include "core/planners/Planner.h"
 #include "core/planners/PlanTypes.h"
+#include "core/planners/Planner.h"
 #include "core/random/Random.h"
 
 namespace evograsp {
 
 struct EvoParameters {
-  int chains = 16;           // M annealing chains, the population
-  long steps = 5000;         // steps per chain
-  long epoch_steps = 100;    // steps between selections (and snapshots)
+  int chains = 16;         // M annealing chains, the population
+  long steps = 5000;       // steps per chain
+  long epoch_steps = 100;  // steps between selections (and snapshots)
   // At each selection the worst chains (this fraction of M, by current energy) restart from
   // copies of the best ones: the effort follows the good basins ("go with the winners").
   double selection_fraction = 0.25;
@@ -27,7 +27,7 @@ struct EvoParameters {
   // k_start to k_end over a chain's `steps` (GraspIt!'s own run spans 30,000 to 70,000).
   double k_start = 30000;
   double k_end = 70000;
-  AnnealingParameters annealing;  // Ingber constants, neighbour tries, best-list settings
+  AnnealingParameters annealing;       // Ingber constants, neighbour tries, best-list settings
   long max_initial_attempts = 100000;  // uniform draws for each chain's legal start
   RandomKind random = RandomKind::LEcuyer;
   int threads = 1;  // <= 0: all hardware threads

@@ -24,8 +24,7 @@ std::vector<int> distinctEntries(const SearchSpace& space, const std::vector<Sco
                                  const FinalStageOptions& options, int count) {
   std::vector<int> chosen;
   std::vector<Eigen::Isometry3d> poses;
-  for (std::size_t i = 0; i < best.size() && static_cast<int>(chosen.size()) < count;
-       ++i) {
+  for (std::size_t i = 0; i < best.size() && static_cast<int>(chosen.size()) < count; ++i) {
     if (static_cast<int>(best[i].state.size()) != space.size()) continue;
     const Eigen::Isometry3d pose = space.handPose(best[i].state.data());
     if (std::all_of(poses.begin(), poses.end(),
@@ -41,8 +40,7 @@ namespace {
 
 // A short annealing chain on the guided final energy from `state`; returns its best state.
 std::vector<double> refined(const SearchSpace& space, Objective& objective, int worker,
-                            std::vector<double> state, const FinalStageOptions& options,
-                            Rng& rng) {
+                            std::vector<double> state, const FinalStageOptions& options, Rng& rng) {
   const AnnealingParameters A;
   const std::vector<double> J = AnnealingPlanner::jumps(space);
   Evaluation current = objective.evaluate(state.data(), worker);
@@ -93,9 +91,8 @@ std::vector<RankedFinalGrasp> finalGraspsOf(const GraspProblem& problem, const S
   FinalGraspObjective objective(problem);
   objective.prepare(pool.size());
   const auto anyClosure = [&] {
-    return std::any_of(out.begin(), out.end(), [](const RankedFinalGrasp& g) {
-      return g.grasp.quality.force_closure;
-    });
+    return std::any_of(out.begin(), out.end(),
+                       [](const RankedFinalGrasp& g) { return g.grasp.quality.force_closure; });
   };
   // Round 0 closes every candidate and refines those without force closure; while none has
   // it, further rounds refine them on from where they are (bounded by refine_rounds).
@@ -128,9 +125,10 @@ std::vector<RankedFinalGrasp> finalGraspsOf(const GraspProblem& problem, const S
         1);
     if (options.refine_steps == 0) break;
   }
-  std::stable_sort(out.begin(), out.end(), [](const RankedFinalGrasp& a, const RankedFinalGrasp& b) {
-    return a.grasp.energy < b.grasp.energy;
-  });
+  std::stable_sort(out.begin(), out.end(),
+                   [](const RankedFinalGrasp& a, const RankedFinalGrasp& b) {
+                     return a.grasp.energy < b.grasp.energy;
+                   });
   if (out.size() > static_cast<std::size_t>(options.count))
     out.resize(static_cast<std::size_t>(options.count));
   for (std::size_t i = 0; i < out.size(); ++i) out[i].rank = static_cast<int>(i) + 1;

@@ -154,20 +154,9 @@ PlanResult GeneticPlanner::run(std::uint64_t seed, PlanObserver* observer, const
   result.stop_reason = StopReason::Generations;
   for (;;) {
     // Termination is checked between generations.
-    if (termination_.max_generations > 0 && generation >= termination_.max_generations) {
-      result.stop_reason = StopReason::Generations;
-      break;
-    }
-    if (termination_.max_evaluations > 0 && result.evaluations >= termination_.max_evaluations) {
-      result.stop_reason = StopReason::Evaluations;
-      break;
-    }
-    if (elite[0].energy <= termination_.target_energy) {
-      result.stop_reason = StopReason::TargetEnergy;
-      break;
-    }
-    if (outOfTime()) {
-      result.stop_reason = interruptedReason(stop);
+    if (const auto limit = reachedLimit(termination_, generation, result.evaluations,
+                                        elite[0].energy, outOfTime(), stop)) {
+      result.stop_reason = *limit;
       break;
     }
     ++generation;

@@ -4,8 +4,8 @@
 
 #include "core/planners/GeneticOperators.h"
 #include "core/planners/Objective.h"
-#include "core/planners/Planner.h"
 #include "core/planners/PlanTypes.h"
+#include "core/planners/Planner.h"
 
 namespace evograsp {
 
@@ -20,8 +20,8 @@ struct GeneticParameters {
   double k_sigma = 0.2;
   int tournament_size = 2;
   std::size_t best_list_size = 20;
-  double best_list_distance = 0.2;   // GraspIt!'s uniqueness distance
-  long max_illegal_redraws = 10000;  // per child, then the parent is kept
+  double best_list_distance = 0.2;     // GraspIt!'s uniqueness distance
+  long max_illegal_redraws = 10000;    // per child, then the parent is kept
   long max_initial_attempts = 100000;  // random draws per initial individual
   RandomKind random = RandomKind::LEcuyer;
   int threads = 1;  // <= 0: all hardware threads

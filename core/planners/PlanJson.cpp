@@ -8,7 +8,9 @@ namespace evograsp {
 
 namespace {
 
-nlohmann::json number(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
+nlohmann::json number(double x) {
+  return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json();
+}
 
 double numberOr(const nlohmann::json& j, double fallback) {
   return j.is_number() ? j.get<double>() : fallback;
@@ -142,13 +144,12 @@ nlohmann::json planParametersJson(const PlanRequest& r, const SearchSpace& space
   nlohmann::json j = nlohmann::json::object();
   const bool all = every_planner;
   if (all || r.planner == "ga")
-    j.update(geneticParametersJson(r.genetic, r.termination.max_generations
-                                                  ? r.termination.max_generations
-                                                  : 5000));
+    j.update(geneticParametersJson(
+        r.genetic, r.termination.max_generations ? r.termination.max_generations : 5000));
   if (all || r.planner == "sa") annealingJson(r.annealing, j);
   if (all || r.planner == "random")
-    j["samples"] = r.termination.max_evaluations ? r.termination.max_evaluations
-                                                 : r.random_search.samples;
+    j["samples"] =
+        r.termination.max_evaluations ? r.termination.max_evaluations : r.random_search.samples;
   if (all || r.planner == "evo") evoJson(r.evo, j);
   j["energy"] = r.energy;
   j["random"] = r.random == RandomKind::LEcuyer ? "lecuyer" : "xoshiro";
@@ -158,8 +159,8 @@ nlohmann::json planParametersJson(const PlanRequest& r, const SearchSpace& space
   j["best_size"] = r.best_list_size;
   j["final_grasps"] = r.final_stage.count;
   j["refine_steps"] = r.final_stage.refine_steps;
-  j["final_candidates"] = r.final_stage.candidates > 0 ? r.final_stage.candidates
-                                                       : 2 * r.final_stage.count;
+  j["final_candidates"] =
+      r.final_stage.candidates > 0 ? r.final_stage.candidates : 2 * r.final_stage.count;
   nlohmann::json ranges = nlohmann::json::object();
   for (const auto& v : space.ranges()) ranges[v.name] = {v.min, v.max};
   j["ranges"] = ranges;
@@ -208,18 +209,17 @@ PlanRequest planRequestFromJson(const std::string& planner, const nlohmann::json
 
 nlohmann::json planResultJson(const PlanResult& result, const PlanRequest& request,
                               const GraspProblem& problem, const SearchSpace& space) {
-  nlohmann::json out = {
-      {"planner", result.planner},
-      {"hand", problem.hand().name},
-      {"object", problem.object().name},
-      {"parameters", planParametersJson(request, space)},
-      {"seed", result.seed},
-      {"best_energy",
-       result.best.empty() ? nlohmann::json(nullptr) : number(result.best.front().energy)},
-      {"best", bestListJson(result.best, space)},
-      {"curves", curvesJson(result.curves, 2000)},
-      {"final_grasps", finalGraspsJson(result.final_grasps, problem.hand())},
-      {"final_seconds", result.final_seconds}};
+  nlohmann::json out = {{"planner", result.planner},
+                        {"hand", problem.hand().name},
+                        {"object", problem.object().name},
+                        {"parameters", planParametersJson(request, space)},
+                        {"seed", result.seed},
+                        {"best_energy", result.best.empty() ? nlohmann::json(nullptr)
+                                                            : number(result.best.front().energy)},
+                        {"best", bestListJson(result.best, space)},
+                        {"curves", curvesJson(result.curves, 2000)},
+                        {"final_grasps", finalGraspsJson(result.final_grasps, problem.hand())},
+                        {"final_seconds", result.final_seconds}};
   writePlanCounters(result, out);
   return out;
 }

@@ -26,6 +26,17 @@ void SnapshotPublisher::publish(long generation, const PlanResult& result, doubl
   observer_->onSnapshot(snapshot);
 }
 
+std::optional<StopReason> reachedLimit(const Termination& t, long generation, long evaluations,
+                                       double best_energy, bool interrupted,
+                                       const StopToken* stop) {
+  if (generation >= 0 && t.max_generations > 0 && generation >= t.max_generations)
+    return StopReason::Generations;
+  if (t.max_evaluations > 0 && evaluations >= t.max_evaluations) return StopReason::Evaluations;
+  if (best_energy <= t.target_energy) return StopReason::TargetEnergy;
+  if (interrupted) return interruptedReason(stop);
+  return std::nullopt;
+}
+
 DrawOutcome drawLegalUniform(const SearchSpace& space, Objective& objective, int worker, Rng& rng,
                              long max_attempts, const std::function<bool()>& interrupted,
                              double* genes, double& energy, long& repeats) {

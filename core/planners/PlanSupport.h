@@ -1,6 +1,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "core/planners/Objective.h"
@@ -37,6 +38,13 @@ class SnapshotPublisher {
   PlanObserver* observer_;
   std::size_t published_points_ = 0;
 };
+
+// The limit a run has reached between two of its iterations, checked in this order: the
+// generations (when `generation` >= 0), the evaluations, the target energy, then the stop request
+// or the time limit (`interrupted`). Nothing when the run goes on.
+std::optional<StopReason> reachedLimit(const Termination& termination, long generation,
+                                       long evaluations, double best_energy, bool interrupted,
+                                       const StopToken* stop);
 
 enum class DrawOutcome { Legal, Impossible, Interrupted };
 

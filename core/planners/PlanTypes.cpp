@@ -70,12 +70,18 @@ bool BestList::offer(double energy, const double* state) {
 
 const char* toString(StopReason reason) {
   switch (reason) {
-    case StopReason::Generations: return "generations";
-    case StopReason::Steps: return "steps";
-    case StopReason::Evaluations: return "evaluations";
-    case StopReason::TimeLimit: return "time_limit";
-    case StopReason::TargetEnergy: return "target_energy";
-    case StopReason::StopRequested: return "stop_requested";
+    case StopReason::Generations:
+      return "generations";
+    case StopReason::Steps:
+      return "steps";
+    case StopReason::Evaluations:
+      return "evaluations";
+    case StopReason::TimeLimit:
+      return "time_limit";
+    case StopReason::TargetEnergy:
+      return "target_energy";
+    case StopReason::StopRequested:
+      return "stop_requested";
   }
   return "unknown";
 }

@@ -40,10 +40,11 @@ PlanRequest resolved(const PlanRequest& request, const SearchSpace& space) {
   requireName("planner", r.planner, plannerNames());
   requireName("energy", r.energy, energyNames());
   const Termination& t = r.termination;
-  if (t.max_generations < 0 || t.max_steps < 0 || t.max_evaluations < 0 ||
-      !(t.time_limit_s >= 0))
-    throw InvalidArgument("limits (generations, steps, evaluations, time limit) must not be negative");
-  if (r.best_list_size < 1) throw InvalidArgument("the best list needs room for at least one state");
+  if (t.max_generations < 0 || t.max_steps < 0 || t.max_evaluations < 0 || !(t.time_limit_s >= 0))
+    throw InvalidArgument(
+        "limits (generations, steps, evaluations, time limit) must not be negative");
+  if (r.best_list_size < 1)
+    throw InvalidArgument("the best list needs room for at least one state");
   if (r.final_stage.count < 0)
     throw InvalidArgument("the number of final grasps must not be negative, got " +
                           std::to_string(r.final_stage.count));
@@ -85,8 +86,7 @@ std::unique_ptr<Planner> makePlanner(const PlanRequest& request, const SearchSpa
   if (r.planner == "ga")
     return std::make_unique<GeneticPlanner>(space, objective, r.genetic, r.termination, radius);
   if (r.planner == "sa")
-    return std::make_unique<AnnealingPlanner>(space, objective, r.annealing, r.termination,
-                                              radius);
+    return std::make_unique<AnnealingPlanner>(space, objective, r.annealing, r.termination, radius);
   if (r.planner == "random")
     return std::make_unique<RandomPlanner>(space, objective, r.random_search, r.termination,
                                            radius);
@@ -104,8 +104,8 @@ PlanResult plan(const GraspProblem& problem, const SearchSpace& space, const Pla
   if (r.final_stage.count > 0 && !result.best.empty()) {
     const RunClock final_clock;
     ThreadPool pool(r.threads);
-    result.final_grasps = finalGraspsOf(problem, space, result.best, r.final_stage, r.seed,
-                                       r.random, pool);
+    result.final_grasps =
+        finalGraspsOf(problem, space, result.best, r.final_stage, r.seed, r.random, pool);
     result.final_seconds = final_clock.elapsed();
   }
   result.seconds = clock.elapsed();

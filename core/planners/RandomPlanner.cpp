@@ -49,12 +49,9 @@ PlanResult RandomPlanner::run(std::uint64_t seed, PlanObserver* observer, const 
   };
   result.stop_reason = StopReason::Evaluations;
   for (long b = 0; result.evaluations < P.samples; ++b) {
-    if (best_so_far <= termination_.target_energy) {
-      result.stop_reason = StopReason::TargetEnergy;
-      break;
-    }
-    if (outOfTime()) {
-      result.stop_reason = interruptedReason(stop);
+    // The sample count is the loop's own limit (it is max_evaluations when one is given).
+    if (const auto limit = reachedLimit(termination_, -1, 0, best_so_far, outOfTime(), stop)) {
+      result.stop_reason = *limit;
       break;
     }
     const std::size_t count =

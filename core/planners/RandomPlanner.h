@@ -3,8 +3,8 @@
 #include <cstdint>
 
 #include "core/planners/Objective.h"
-#include "core/planners/Planner.h"
 #include "core/planners/PlanTypes.h"
+#include "core/planners/Planner.h"
 #include "core/random/Random.h"
 
 namespace evograsp {

@@ -54,4 +54,12 @@ class BowlObjective final : public Objective {
   std::atomic<long> calls_{0};
 };
 
+// Every state collides: planners must say so instead of spinning.
+class NeverLegalObjective final : public Objective {
+ public:
+  const char* name() const override { return "never"; }
+  void prepare(int) override {}
+  Evaluation evaluate(const double*, int) override { return {false, 0.0}; }
+};
+
 }  // namespace evograsp::test

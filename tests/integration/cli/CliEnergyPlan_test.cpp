@@ -3,9 +3,9 @@
 
 #include <cmath>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
-#include <nlohmann/json.hpp>
 
 #include "support/TempDir.h"
 #include "support/TestPaths.h"
@@ -38,7 +38,8 @@ TEST(CliEnergy, ReproducesGraspItsEnergyForItsBestState) {
   // The state it reports maps back to the same placement and energy.
   std::string state;
   for (const auto& v : j["state"]) state += std::to_string(v.get<double>()) + " ";
-  const auto again = runCommand(cliPath().string() + " energy" + barrettGlass() + " --state '" + state + "'");
+  const auto again =
+      runCommand(cliPath().string() + " energy" + barrettGlass() + " --state '" + state + "'");
   ASSERT_EQ(again.exit_code, 0) << again.err;
   const auto k = nlohmann::json::parse(again.out);
   EXPECT_NEAR(k["pose"]["t_mm"][0].get<double>(), 40.81822471, 1e-3);
@@ -85,7 +86,7 @@ TEST(CliPlan, SmallRunsReportTheContractFields) {
   test::TempDir dir;
   for (const std::string planner : {"ga", "sa", "random"}) {
     const auto out = dir.path() / (planner + ".json");
-    const std::string limits = planner == "ga" ? " --generations 20 --population 20"
+    const std::string limits = planner == "ga"   ? " --generations 20 --population 20"
                                : planner == "sa" ? " --steps 32000"
                                                  : " --evaluations 1000";
     const auto r = runCommand(cliPath().string() + " plan --planner " + planner + barrettGlass() +
@@ -105,8 +106,10 @@ TEST(CliPlan, SmallRunsReportTheContractFields) {
     EXPECT_EQ(nlohmann::json::parse(written)["best"], j["best"]);
     // The best state's energy is what `energy` says for its pose and DOFs.
     std::string pose, dofs;
-    for (const auto& v : j["best"][0]["pose"]["t_mm"]) pose += std::to_string(v.get<double>()) + " ";
-    for (const auto& v : j["best"][0]["pose"]["q_wxyz"]) pose += std::to_string(v.get<double>()) + " ";
+    for (const auto& v : j["best"][0]["pose"]["t_mm"])
+      pose += std::to_string(v.get<double>()) + " ";
+    for (const auto& v : j["best"][0]["pose"]["q_wxyz"])
+      pose += std::to_string(v.get<double>()) + " ";
     std::ostringstream d;
     d.precision(17);
     for (const auto& v : j["best"][0]["dofs"]) d << v.get<double>() << " ";
@@ -114,7 +117,8 @@ TEST(CliPlan, SmallRunsReportTheContractFields) {
                               "' --dofs '" + d.str() + "'");
     ASSERT_EQ(e.exit_code, 0) << e.err;
     EXPECT_NEAR(nlohmann::json::parse(e.out)["energy"].get<double>(),
-                j["best"][0]["energy"].get<double>(), 1e-3 * j["best"][0]["energy"].get<double>() + 1e-3);
+                j["best"][0]["energy"].get<double>(),
+                1e-3 * j["best"][0]["energy"].get<double>() + 1e-3);
   }
 }
 
@@ -122,8 +126,9 @@ TEST(CliPlan, ThreadCountDoesNotChangeTheResult) {
   EVOGRASP_REQUIRE_SHARED_MODELS();
   std::string best[3];
   for (int t : {1, 2}) {
-    const auto r = runCommand(cliPath().string() + " plan" + barrettGlass() +
-                              " --generations 15 --population 30 --seed 9 --threads " + std::to_string(t));
+    const auto r =
+        runCommand(cliPath().string() + " plan" + barrettGlass() +
+                   " --generations 15 --population 30 --seed 9 --threads " + std::to_string(t));
     ASSERT_EQ(r.exit_code, 0) << r.err;
     best[t] = nlohmann::json::parse(r.out)["best"].dump();
   }
@@ -132,14 +137,24 @@ TEST(CliPlan, ThreadCountDoesNotChangeTheResult) {
 
 TEST(CliPlan, ImpossibleParametersAreRefused) {
   EVOGRASP_REQUIRE_SHARED_MODELS();
-  const char* bad[] = {" --planner ga --pc 1.5", " --planner ga --pm -0.1",
-                       " --planner ga --population 7", " --sampling 9",
-                       " --mutation clip", " --planner ga --alpha -1", " --planner hill",
-                       " --range Tz=5:5", " --range Q=0:1", " --planner ga --k-sigma 0",
-                       " --energy fancy", " --chains 0", " --final-grasps -1",
-                       " --refine-steps -2", " --epoch-steps 0"};
+  const char* bad[] = {" --planner ga --pc 1.5",
+                       " --planner ga --pm -0.1",
+                       " --planner ga --population 7",
+                       " --sampling 9",
+                       " --mutation clip",
+                       " --planner ga --alpha -1",
+                       " --planner hill",
+                       " --range Tz=5:5",
+                       " --range Q=0:1",
+                       " --planner ga --k-sigma 0",
+                       " --energy fancy",
+                       " --chains 0",
+                       " --final-grasps -1",
+                       " --refine-steps -2",
+                       " --epoch-steps 0"};
   for (const char* b : bad) {
-    const auto r = runCommand(cliPath().string() + " plan" + barrettGlass() + " --generations 2" + b);
+    const auto r =
+        runCommand(cliPath().string() + " plan" + barrettGlass() + " --generations 2" + b);
     EXPECT_NE(r.exit_code, 0) << b;
     EXPECT_FALSE(r.err.empty()) << b;
     EXPECT_TRUE(r.out.empty()) << b;
@@ -173,8 +188,8 @@ TEST(CliPlan, FinalGraspsAreRankedDistinctAndRescoredByQuality) {
   std::set<int> indices;
   for (std::size_t i = 0; i < finals.size(); ++i) {
     const auto& g = finals[i];
-    for (const char* field : {"rank", "best_index", "pose", "dofs", "contacts", "epsilon",
-                              "volume", "force_closure", "energy", "state"})
+    for (const char* field : {"rank", "best_index", "pose", "dofs", "contacts", "epsilon", "volume",
+                              "force_closure", "energy", "state"})
       ASSERT_TRUE(g.contains(field)) << field;
     EXPECT_EQ(g["rank"], static_cast<int>(i) + 1);
     if (i > 0) {
@@ -191,9 +206,9 @@ TEST(CliPlan, FinalGraspsAreRankedDistinctAndRescoredByQuality) {
     std::ostringstream state;
     state.precision(17);
     for (const auto& v : g["state"]) state << v.get<double>() << " ";
-    const auto q = test::runCommand(test::cliPath().string() +
-                                    " quality --hand barrett --object glass --state '" +
-                                    state.str() + "'");
+    const auto q =
+        test::runCommand(test::cliPath().string() +
+                         " quality --hand barrett --object glass --state '" + state.str() + "'");
     ASSERT_EQ(q.exit_code, 0) << q.err;
     const auto quality = nlohmann::json::parse(q.out);
     EXPECT_EQ(quality["epsilon"], g["epsilon"]);
@@ -211,8 +226,7 @@ TEST(CliPlan, FinalGraspsAreRankedDistinctAndRescoredByQuality) {
       };
       const auto ta = pose(a)["t_mm"], tb = pose(b)["t_mm"];
       double d2 = 0, dot = 0;
-      for (int k = 0; k < 3; ++k)
-        d2 += std::pow(ta[k].get<double>() - tb[k].get<double>(), 2);
+      for (int k = 0; k < 3; ++k) d2 += std::pow(ta[k].get<double>() - tb[k].get<double>(), 2);
       for (int k = 0; k < 4; ++k)
         dot += pose(a)["q_wxyz"][k].get<double>() * pose(b)["q_wxyz"][k].get<double>();
       const double angle = 2 * std::acos(std::min(1.0, std::abs(dot)));

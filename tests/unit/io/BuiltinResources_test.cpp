@@ -13,7 +13,9 @@
 namespace evograsp::io {
 namespace {
 
-ResourceLocator locator() { return ResourceLocator({test::resourceDir()}); }
+ResourceLocator locator() {
+  return ResourceLocator({test::resourceDir()});
+}
 
 void expectContactsOnSurface(const HandModel& hand) {
   for (std::size_t i = 0; i < hand.virtual_contacts.size(); ++i) {
@@ -27,8 +29,8 @@ void expectContactsOnSurface(const HandModel& hand) {
 TEST(BuiltinResources, NamesAreListed) {
   const auto l = locator();
   EXPECT_EQ(l.handNames(), (std::vector<std::string>{"barrett", "human"}));
-  EXPECT_EQ(l.objectNames(),
-            (std::vector<std::string>{"bottle", "glass", "mug", "spray_bottle"}));
+  EXPECT_EQ(l.objectNames(), (std::vector<std::string>{"bottle", "box", "glass", "mug",
+                                                       "spray_bottle", "tapered_box"}));
 }
 
 TEST(BuiltinResources, Barrett) {
@@ -83,7 +85,8 @@ TEST(BuiltinResources, ObjectsAreClosedWoodInRealisticSizes) {
   struct Case {
     const char* name;
     double min_height, max_height;  // mm, along +z
-  } cases[] = {{"glass", 90, 160}, {"bottle", 200, 330}, {"mug", 80, 120}, {"spray_bottle", 200, 330}};
+  } cases[] = {
+      {"glass", 90, 160}, {"bottle", 200, 330}, {"mug", 80, 120}, {"spray_bottle", 200, 330}};
   for (const Case& c : cases) {
     const ObjectModel object = loadObject(locator().object(c.name));
     EXPECT_EQ(object.material.name, "wood") << c.name;

@@ -41,7 +41,8 @@ TEST(FinalGraspObjective, FallsAsTheHandComesDownOntoTheBox) {
   ASSERT_GE(energies.size(), 10u);
   // Until the grasp closes into force closure (energy < 0) the energy never rises on the way
   // down; force closure comes on the way and then stays below every open grasp.
-  const auto closure = std::find_if(energies.begin(), energies.end(), [](double e) { return e < 0; });
+  const auto closure =
+      std::find_if(energies.begin(), energies.end(), [](double e) { return e < 0; });
   ASSERT_NE(closure, energies.end()) << "lowering the open hand onto the box never closed it";
   ASSERT_GE(closure - energies.begin(), 5);
   for (auto it = energies.begin() + 1; it != closure; ++it)

@@ -239,11 +239,7 @@ TEST(AnnealingPlanner, RunsGraspItsStepBudgetAndImproves) {
 
 TEST(AnnealingPlanner, NeverStartsFromAStateThatCollides) {
   const SearchSpace space = syntheticSpace();
-  struct Never final : Objective {
-    const char* name() const override { return "never"; }
-    void prepare(int) override {}
-    Evaluation evaluate(const double*, int) override { return {false, 0.0}; }
-  } never;
+  test::NeverLegalObjective never;
   AnnealingParameters p;
   p.max_consecutive_failures = 300;
   try {

@@ -208,9 +208,7 @@ TEST(EvoPlanner, LateChainsAreTheBestOnesAndOnlyThey) {
   p.epoch_steps = 50;
   p.selection_start = 0.5;
   struct Sizes final : PlanObserver {
-    void onSnapshot(const PlanSnapshot& s) override {
-      sizes.push_back(s.energies.size());
-    }
+    void onSnapshot(const PlanSnapshot& s) override { sizes.push_back(s.energies.size()); }
     std::vector<std::size_t> sizes;
   } observer;
   const PlanResult r = EvoPlanner(space, bowl, p, {}, 100.0).run(4, &observer);
@@ -249,11 +247,7 @@ TEST(EvoPlanner, StopRequestAndLimitsKeepWhatWasFound) {
 
 TEST(EvoPlanner, NoLegalStateIsAnErrorNotAHang) {
   const SearchSpace space = syntheticSpace();
-  struct Never final : Objective {
-    const char* name() const override { return "never"; }
-    void prepare(int) override {}
-    Evaluation evaluate(const double*, int) override { return {false, 0.0}; }
-  } never;
+  test::NeverLegalObjective never;
   EvoParameters p;
   p.max_initial_attempts = 500;
   try {

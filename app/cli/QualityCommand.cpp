@@ -35,18 +35,12 @@ nlohmann::json runQuality(const CommandLine& args) {
   GraspWrenchSpace wrench_space;
   const FinalGrasp f = evaluateFinalGrasp(*problem, X_OH, dofs, options, scratch, wrench_space);
 
-  nlohmann::json result = {{"pose", poseJson(f.grasp.X_OH)},
-                           {"dofs", vectorJson(f.grasp.dofs)},
-                           {"joint_values", vectorJson(f.grasp.joint_values)},
-                           {"contacts", contactsJson(f.contacts, hand)},
-                           {"epsilon", f.quality.epsilon},
-                           {"volume", f.quality.volume},
-                           {"force_closure", f.quality.force_closure},
-                           {"energy", f.energy},
-                           {"pre_grasp_collides", f.grasp.pre_grasp_collides},
-                           {"approach_mm", f.grasp.approach_mm},
-                           {"approach_made_contact", f.grasp.approach_made_contact},
-                           {"wrench_count", f.quality.wrench_count}};
+  nlohmann::json result = finalGraspJson(f, hand);
+  result["joint_values"] = vectorJson(f.grasp.joint_values);
+  result["pre_grasp_collides"] = f.grasp.pre_grasp_collides;
+  result["approach_mm"] = f.grasp.approach_mm;
+  result["approach_made_contact"] = f.grasp.approach_made_contact;
+  result["wrench_count"] = f.quality.wrench_count;
   std::string note = f.grasp.note;
   if (problem->objectInverted())
     note += std::string(note.empty() ? "" : "; ") +

@@ -57,21 +57,25 @@ nlohmann::json bestListJson(const std::vector<ScoredState>& best, const SearchSp
   return out;
 }
 
+nlohmann::json finalGraspJson(const FinalGrasp& f, const HandModel& hand) {
+  return {{"pose", poseJson(f.grasp.X_OH)},
+          {"dofs", vectorJson(f.grasp.dofs)},
+          {"contacts", contactsJson(f.contacts, hand)},
+          {"epsilon", f.quality.epsilon},
+          {"volume", f.quality.volume},
+          {"force_closure", f.quality.force_closure},
+          {"energy", f.energy}};
+}
+
 nlohmann::json finalGraspsJson(const std::vector<RankedFinalGrasp>& grasps, const HandModel& hand) {
   nlohmann::json out = nlohmann::json::array();
   for (const RankedFinalGrasp& g : grasps) {
-    const FinalGrasp& f = g.grasp;
-    out.push_back({{"rank", g.rank},
-                   {"best_index", g.best_index},
-                   {"state", g.state},
-                   {"pre_grasp_energy", number(g.pre_grasp_energy)},
-                   {"pose", poseJson(f.grasp.X_OH)},
-                   {"dofs", vectorJson(f.grasp.dofs)},
-                   {"contacts", contactsJson(f.contacts, hand)},
-                   {"epsilon", f.quality.epsilon},
-                   {"volume", f.quality.volume},
-                   {"force_closure", f.quality.force_closure},
-                   {"energy", f.energy}});
+    nlohmann::json entry = finalGraspJson(g.grasp, hand);
+    entry["rank"] = g.rank;
+    entry["best_index"] = g.best_index;
+    entry["state"] = g.state;
+    entry["pre_grasp_energy"] = number(g.pre_grasp_energy);
+    out.push_back(entry);
   }
   return out;
 }

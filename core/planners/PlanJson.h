@@ -21,8 +21,10 @@ nlohmann::json vectorJson(const Eigen::Ref<const Eigen::VectorXd>& v);
 nlohmann::json contactsJson(const std::vector<GraspContact>& contacts, const HandModel& hand);
 // Best first: energy, state, pose and DOFs.
 nlohmann::json bestListJson(const std::vector<ScoredState>& best, const SearchSpace& space);
-// Each: rank, best_index, pose, dofs (after closing), contacts, epsilon, volume,
-// force_closure, energy (Q_final).
+// One final grasp: pose and dofs (after closing), contacts, epsilon, volume, force_closure,
+// energy (Q_final).
+nlohmann::json finalGraspJson(const FinalGrasp& grasp, const HandModel& hand);
+// Each as above, with rank, best_index, state (its pre-grasp) and pre_grasp_energy.
 nlohmann::json finalGraspsJson(const std::vector<RankedFinalGrasp>& grasps, const HandModel& hand);
 // evaluations, best, online, offline; at most max_points evenly spread points with the last one
 // (0: all of them).

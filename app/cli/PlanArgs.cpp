@@ -36,7 +36,8 @@ std::set<std::string> planOptionNames() {
           "selection",
           "selection-start",
           "final-candidates",
-          "late-chains"};
+          "late-chains",
+          "neighbour-tries"};
 }
 
 namespace {
@@ -100,6 +101,8 @@ PlanRequest planRequestFromArgs(const CommandLine& args) {
   e.selection_fraction = args.number("selection").value_or(e.selection_fraction);
   e.selection_start = args.number("selection-start").value_or(e.selection_start);
   e.late_chains = static_cast<int>(args.integer("late-chains").value_or(e.late_chains));
+  e.annealing.neighbour_tries =
+      static_cast<int>(args.integer("neighbour-tries").value_or(e.annealing.neighbour_tries));
   return r;
 }
 

@@ -29,6 +29,9 @@ void validate(const EvoParameters& p, const SearchSpace& space) {
          std::to_string(p.k_end));
   if (p.max_initial_attempts < 1) fail("the initial draw limit must be positive");
   requireNonZeroRanges(space, "evo");
+  if (p.annealing.neighbour_tries < 1)
+    fail("at least one neighbour try per step is needed, got " +
+         std::to_string(p.annealing.neighbour_tries));
   AnnealingParameters a = p.annealing;
   a.max_steps = a.k0 + 1;  // SA's own step budget does not apply here
   validate(a, space);

@@ -26,7 +26,7 @@ struct PlannerSettings {
   std::string energy = "contact";  // "final" only once core/grasp provides Q_final
   GeneticParameters genetic;
   long sa_steps = AnnealingParameters{}.max_steps;  // SA step-counter end, as --steps
-  long generations = 5000;
+  long generations = kThesisGenerations;
   long max_evaluations = 0;  // 0 = no limit (random search: its sample count)
   double time_limit_s = 0.0;
   std::uint64_t seed = 1;

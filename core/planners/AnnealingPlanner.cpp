@@ -98,6 +98,27 @@ bool annealingAccepts(double current_energy, double candidate_energy, double err
          std::exp((current_energy - candidate_energy) * error_adjust / T_h) > rng.uniform();
 }
 
+AnnealingStep annealingStep(const SearchSpace& space, Objective& objective, int worker,
+                            const AnnealingParameters& P, const double* J, double k,
+                            std::vector<double>& state, double& energy,
+                            std::vector<double>& candidate, Rng& rng) {
+  AnnealingStep step;
+  const double T_y = annealingTemperature(P.t0, P.yc, P.ydims, k) * P.neighbour_adjust;
+  for (int attempt = 0; attempt < P.neighbour_tries && !step.neighbour.legal; ++attempt) {
+    annealingNeighbour(space, J, T_y, state.data(), candidate.data(), rng);
+    step.neighbour = objective.evaluate(candidate.data(), worker);
+    if (!step.neighbour.legal) ++step.illegal;
+  }
+  if (!step.neighbour.legal) return step;
+  const double T_h = annealingTemperature(P.t0, P.hc, P.hdims, k);
+  step.accepted = annealingAccepts(energy, step.neighbour.energy, P.error_adjust, T_h, rng);
+  if (step.accepted) {
+    state.swap(candidate);
+    energy = step.neighbour.energy;
+  }
+  return step;
+}
+
 PlanResult AnnealingPlanner::run(std::uint64_t seed, PlanObserver* observer,
                                  const StopToken* stop) {
   const AnnealingParameters& P = parameters_;

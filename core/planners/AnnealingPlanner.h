@@ -39,6 +39,19 @@ double ingberStep(double temperature, Rng& rng);
 // it fits (values within 1e-7 of a bound snap to it).
 void annealingNeighbour(const SearchSpace& space, const double* J, double T_y,
                         const double* current, double* candidate, Rng& rng);
+// One annealing iteration at schedule step k: up to P.neighbour_tries neighbours of `state`
+// until one is legal, then Metropolis acceptance, which moves it into `state` and `energy`.
+// `candidate` is scratch of the state's size; no allocation.
+struct AnnealingStep {
+  Evaluation neighbour;  // the legal neighbour evaluated (legal == false: every try collided)
+  int illegal = 0;       // neighbours that collided
+  bool accepted = false;
+};
+AnnealingStep annealingStep(const SearchSpace& space, Objective& objective, int worker,
+                            const AnnealingParameters& P, const double* J, double k,
+                            std::vector<double>& state, double& energy,
+                            std::vector<double>& candidate, Rng& rng);
+
 // Metropolis on the acceptance temperature T_h: better always, worse with
 // exp(−ΔE·ERR_ADJ / T_h) (a uniform is drawn only then).
 bool annealingAccepts(double current_energy, double candidate_energy, double error_adjust,

@@ -80,22 +80,13 @@ bool advanceChain(AnnealingChain& ch, BestList& list, const SearchSpace& space,
     if ((s & 15) == 15 && interrupted()) return false;
     const double k = P.k_start + (P.k_end - P.k_start) * static_cast<double>(done + s) /
                                      static_cast<double>(P.steps);
-    const double T_y = annealingTemperature(A.t0, A.yc, A.ydims, k) * A.neighbour_adjust;
-    Evaluation ev;
-    for (int attempt = 0; attempt < A.neighbour_tries && !ev.legal; ++attempt) {
-      annealingNeighbour(space, J, T_y, ch.state.data(), ch.candidate.data(), rng);
-      ev = objective.evaluate(ch.candidate.data(), worker);
-      if (!ev.legal) ++ch.illegal;
-    }
-    if (!ev.legal) continue;
+    const AnnealingStep step =
+        annealingStep(space, objective, worker, A, J, k, ch.state, ch.energy, ch.candidate, rng);
+    ch.illegal += step.illegal;
+    if (!step.neighbour.legal) continue;  // every try collided: the chain stays where it is
     ++ch.evaluations;
-    ch.epoch_best = std::min(ch.epoch_best, ev.energy);
-    const double T_h = annealingTemperature(A.t0, A.hc, A.hdims, k);
-    if (annealingAccepts(ch.energy, ev.energy, A.error_adjust, T_h, rng)) {
-      ch.state.swap(ch.candidate);
-      ch.energy = ev.energy;
-      list.offer(ch.energy, ch.state.data());
-    }
+    ch.epoch_best = std::min(ch.epoch_best, step.neighbour.energy);
+    if (step.accepted) list.offer(ch.energy, ch.state.data());
   }
   return true;
 }

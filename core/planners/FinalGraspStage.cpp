@@ -43,27 +43,18 @@ std::vector<double> refined(const SearchSpace& space, Objective& objective, int 
                             std::vector<double> state, const FinalStageOptions& options, Rng& rng) {
   const AnnealingParameters A;
   const std::vector<double> J = AnnealingPlanner::jumps(space);
-  Evaluation current = objective.evaluate(state.data(), worker);
-  if (!current.legal) return state;
+  const Evaluation start = objective.evaluate(state.data(), worker);
+  if (!start.legal) return state;
   std::vector<double> best = state, candidate(state.size());
-  double best_energy = current.energy;
+  double energy = start.energy, best_energy = start.energy;
   for (long s = 0; s < options.refine_steps; ++s) {
     const double k = options.refine_k_start + (options.refine_k_end - options.refine_k_start) *
                                                   static_cast<double>(s) /
                                                   static_cast<double>(options.refine_steps);
-    const double T_y = annealingTemperature(A.t0, A.yc, A.ydims, k) * A.neighbour_adjust;
-    Evaluation ev;
-    for (int attempt = 0; attempt < A.neighbour_tries && !ev.legal; ++attempt) {
-      annealingNeighbour(space, J.data(), T_y, state.data(), candidate.data(), rng);
-      ev = objective.evaluate(candidate.data(), worker);
-    }
-    if (!ev.legal) continue;
-    const double T_h = annealingTemperature(A.t0, A.hc, A.hdims, k);
-    if (!annealingAccepts(current.energy, ev.energy, A.error_adjust, T_h, rng)) continue;
-    state.swap(candidate);
-    current = ev;
-    if (current.energy < best_energy) {
-      best_energy = current.energy;
+    const AnnealingStep step =
+        annealingStep(space, objective, worker, A, J.data(), k, state, energy, candidate, rng);
+    if (step.accepted && energy < best_energy) {
+      best_energy = energy;
       best = state;
     }
   }

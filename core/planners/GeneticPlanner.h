@@ -9,6 +9,9 @@
 
 namespace evograsp {
 
+// The thesis's run length (chapter 4): the GA's budget when no other limit is given.
+constexpr long kThesisGenerations = 5000;
+
 // The thesis's tuned defaults (Table 3.1 operators, chapter 4 parameters).
 struct GeneticParameters {
   int population = 100;  // n, even; the population holds n + 2 with the two elitists

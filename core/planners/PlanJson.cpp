@@ -148,8 +148,9 @@ nlohmann::json planParametersJson(const PlanRequest& r, const SearchSpace& space
   nlohmann::json j = nlohmann::json::object();
   const bool all = every_planner;
   if (all || r.planner == "ga")
-    j.update(geneticParametersJson(
-        r.genetic, r.termination.max_generations ? r.termination.max_generations : 5000));
+    j.update(geneticParametersJson(r.genetic, r.termination.max_generations
+                                                  ? r.termination.max_generations
+                                                  : kThesisGenerations));
   if (all || r.planner == "sa") annealingJson(r.annealing, j);
   if (all || r.planner == "random")
     j["samples"] =
@@ -184,7 +185,7 @@ PlanRequest planRequestFromJson(const std::string& planner, const nlohmann::json
   g.sampling = parseBlxSampling(j.value("sampling", static_cast<int>(g.sampling)));
   g.mutation = parseMutationSampling(j.value("mutation", std::string(toString(g.mutation))));
   g.k_sigma = j.value("k_sigma", g.k_sigma);
-  if (planner == "ga") r.termination.max_generations = j.value("generations", 5000L);
+  if (planner == "ga") r.termination.max_generations = j.value("generations", kThesisGenerations);
   AnnealingParameters& a = r.annealing;
   a.max_steps = j.value("steps", a.max_steps);
   EvoParameters& e = r.evo;

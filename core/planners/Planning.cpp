@@ -58,7 +58,7 @@ PlanRequest resolved(const PlanRequest& request, const SearchSpace& space) {
       r.evo.annealing.best_list_size = r.best_list_size;
   const bool limited = t.max_generations || t.max_evaluations || t.time_limit_s > 0;
   if (r.planner == "ga") {
-    if (!limited) r.termination.max_generations = 5000;
+    if (!limited) r.termination.max_generations = kThesisGenerations;
     validate(r.genetic, space);
   } else if (r.planner == "sa") {
     if (t.max_steps > 0) r.annealing.max_steps = t.max_steps;

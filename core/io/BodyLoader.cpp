@@ -34,7 +34,8 @@ BodyDescription loadBody(const std::filesystem::path& file, const FrictionTable&
   const tinyxml2::XMLElement& geometry = doc.child(root, "geometryFile");
   const std::string type = geometry.Attribute("type") ? geometry.Attribute("type") : "Inventor";
   if (type != "Inventor" && type != "off" && type != "ply" && type != "mesh")
-    doc.fail(geometry, "unknown geometry type '" + type + "' (expected Inventor, off, ply or mesh)");
+    doc.fail(geometry,
+             "unknown geometry type '" + type + "' (expected Inventor, off, ply or mesh)");
   const std::string geometry_name = doc.text(geometry);
   if (geometry_name.empty()) doc.fail(geometry, "empty geometry file name");
   const std::filesystem::path geometry_file = file.parent_path() / geometry_name;
@@ -57,6 +58,7 @@ BodyDescription loadBody(const std::filesystem::path& file, const FrictionTable&
     const tinyxml2::XMLElement& transform = doc.child(*offset, "transform");
     transformMesh(body.mesh, doc.transform(transform));
   }
+  checkMeshExtent(body.mesh, file.string());
   return body;
 }
 

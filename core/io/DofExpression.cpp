@@ -3,11 +3,14 @@
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 
 namespace evograsp::io {
 
 namespace {
-DofExpressionParse failure(std::string why) { return {std::nullopt, std::move(why)}; }
+DofExpressionParse failure(std::string why) {
+  return {std::nullopt, std::move(why)};
+}
 
 // strtod on the rest of the string; returns the parsed length (0 = no number).
 std::size_t readNumber(const std::string& s, std::size_t at, double& value) {
@@ -32,7 +35,16 @@ DofExpressionParse parseDofExpression(const std::string& text) {
     ++digits_end;
   if (digits_end == i) return failure("DOF expression '" + text + "' has no DOF index after 'd'");
   DofExpression e;
-  e.dof = std::atoi(s.substr(i, digits_end - i).c_str());
+  // Accumulated digit by digit so that an index beyond an int (d2147483648, d99999999999999999999)
+  // is refused here instead of wrapping into a negative vector index.
+  long long index = 0;
+  for (std::size_t k = i; k < digits_end; ++k) {
+    index = index * 10 + (s[k] - '0');
+    if (index > std::numeric_limits<int>::max())
+      return failure("DOF expression '" + text + "' has a DOF index beyond " +
+                     std::to_string(std::numeric_limits<int>::max()));
+  }
+  e.dof = static_cast<int>(index);
   i = digits_end;
 
   if (i < s.size() && s[i] == '*') {

@@ -2,13 +2,27 @@
 
 #include <tinyxml2.h>
 
-#include <cstring>
+#include <limits>
+#include <optional>
 
 #include "core/io/XmlDocument.h"
 
 namespace evograsp::io {
 
 namespace {
+// "d<digits>" → the digits' value when it is below D, else nullopt. Read digit by digit: the
+// index is never converted from a double, so d1e300 or d4294967296 cannot overflow.
+std::optional<int> dimensionIndex(const char* name, int D) {
+  if (name[0] != 'd' || name[1] == '\0') return std::nullopt;
+  long long index = 0;
+  for (const char* c = name + 1; *c; ++c) {
+    if (*c < '0' || *c > '9') return std::nullopt;
+    index = index * 10 + (*c - '0');
+    if (index >= D) return std::nullopt;
+  }
+  return static_cast<int>(index);
+}
+
 // <DimVals d0=".." d3=".."/>: absent dimensions are 0. Unknown attributes are refused so that a
 // typo such as "d12" on a 4-DOF hand does not vanish silently.
 Eigen::VectorXd readDimVals(const XmlDocument& doc, const tinyxml2::XMLElement& parent, int D) {
@@ -16,14 +30,12 @@ Eigen::VectorXd readDimVals(const XmlDocument& doc, const tinyxml2::XMLElement& 
   Eigen::VectorXd v = Eigen::VectorXd::Zero(D);
   for (const tinyxml2::XMLAttribute* a = dims.FirstAttribute(); a; a = a->Next()) {
     const char* name = a->Name();
-    const auto index = name[0] == 'd' ? parseNumber(name + 1) : std::nullopt;
-    if (!index || *index != static_cast<int>(*index) || *index < 0)
+    const auto index = dimensionIndex(name, D);
+    if (!index)
       doc.fail(dims, std::string("unknown attribute '") + name + "' (expected d0 ... d" +
-                         std::to_string(D - 1) + ")");
-    if (*index >= D)
-      doc.fail(dims, std::string("attribute '") + name + "' exceeds the " + std::to_string(D) +
-                         " dimensions of the file");
-    v[static_cast<int>(*index)] = doc.attributeNumber(dims, name);
+                         std::to_string(D - 1) + " for the " + std::to_string(D) +
+                         " dimensions of the file)");
+    v[*index] = doc.attributeNumber(dims, name);
   }
   return v;
 }
@@ -35,10 +47,11 @@ EigenGraspBasis loadEigenGrasps(const std::filesystem::path& file, const Eigen::
   XmlDocument doc(file);
   const tinyxml2::XMLElement& root = doc.root("EigenGrasps");
   const int D = static_cast<int>(dof_min.size());
-  const double dimensions = doc.attributeNumber(root, "dimensions");
+  const int dimensions =
+      doc.integerAttribute(root, "dimensions", 1, std::numeric_limits<int>::max());
   if (dimensions != D)
-    doc.fail(root, "dimensions=\"" + std::to_string(static_cast<long>(dimensions)) +
-                       "\" but the hand has " + std::to_string(D) + " DOFs");
+    doc.fail(root, "dimensions=\"" + std::to_string(dimensions) + "\" but the hand has " +
+                       std::to_string(D) + " DOFs");
 
   std::vector<Eigen::VectorXd> rows;
   EigenGraspBasis basis;

@@ -2,7 +2,9 @@
 
 #include <tinyxml2.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 
 #include "core/Errors.h"
@@ -70,14 +72,16 @@ class HandReader {
   }
 
  private:
+  // A link named by chain and link index attributes; chain -1 is the palm. Both are checked as
+  // whole numbers in range before they index anything.
   int linkAt(const tinyxml2::XMLElement& e, const char* chain_attr, const char* link_attr) {
-    const double chain = doc_.attributeNumber(e, chain_attr);
-    const double link = doc_.attributeNumber(e, link_attr);
-    const int index = hand_.findLink(chain < 0 ? -1 : static_cast<int>(chain),
-                                     chain < 0 ? 0 : static_cast<int>(link));
+    const int chains = static_cast<int>(hand_.chains.size());
+    const int chain = doc_.integerAttribute(e, chain_attr, -1, std::max(chains - 1, -1));
+    const int link = doc_.integerAttribute(e, link_attr, 0, std::numeric_limits<int>::max());
+    const int index = hand_.findLink(chain, chain < 0 ? 0 : link);
     if (index < 0)
-      doc_.fail(e, "chain " + std::to_string(static_cast<int>(chain)) + ", link " +
-                       std::to_string(static_cast<int>(link)) + " is not a link of the hand");
+      doc_.fail(e, "chain " + std::to_string(chain) + ", link " + std::to_string(link) +
+                       " is not a link of the hand");
     return index;
   }
 
@@ -98,7 +102,8 @@ class HandReader {
     doc_.childNumber(e, "Kp");
     doc_.childNumber(e, "Kd");
     doc_.childNumber(e, "draggerScale");
-    if (const auto v = doc_.optionalChildNumber(e, "defaultValue")) dof.default_value = *v * kDegToRad;
+    if (const auto v = doc_.optionalChildNumber(e, "defaultValue"))
+      dof.default_value = *v * kDegToRad;
     if (dof.type == DofType::Breakaway)
       if (const auto t = doc_.optionalChildNumber(e, "breakAwayTorque"))
         dof.breakaway_torque = *t > 0 ? *t * 1000.0 : 0.0;  // N·m → N·mm
@@ -120,7 +125,8 @@ class HandReader {
     int joints_used = 0;
     int link_index = 0;
     for (const auto* l = e.FirstChildElement("link"); l; l = l->NextSiblingElement("link")) {
-      const std::string dyn = l->Attribute("dynamicJointType") ? l->Attribute("dynamicJointType") : "";
+      const std::string dyn =
+          l->Attribute("dynamicJointType") ? l->Attribute("dynamicJointType") : "";
       int count = 0;
       if (dyn == "Revolute" || dyn == "Prismatic")
         count = 1;
@@ -174,7 +180,7 @@ class HandReader {
     const auto parsed = parseDofExpression(doc_.text(variable));
     if (!parsed.expression) doc_.fail(variable, parsed.error);
     const DofExpression& x = *parsed.expression;
-    if (x.dof >= static_cast<int>(hand_.dofs.size()))
+    if (x.dof < 0 || x.dof >= static_cast<int>(hand_.dofs.size()))
       doc_.fail(variable, "refers to DOF " + std::to_string(x.dof) + " but the robot declares " +
                               std::to_string(hand_.dofs.size()) + " DOFs");
     j.dof = x.dof;
@@ -208,9 +214,12 @@ class HandReader {
         dof.min = std::max(dof.min, lo);
         dof.max = std::min(dof.max, hi);
       }
+      if (!std::isfinite(dof.min) || !std::isfinite(dof.max))
+        doc_.fail(*dof_elements_[i], "the range of DOF " + std::to_string(i) +
+                                         " is not finite (joint limits divided by the ratio)");
       if (!(dof.min <= dof.max))
-        doc_.fail(*dof_elements_[i], "the joint limits of DOF " + std::to_string(i) +
-                                         " leave no common range");
+        doc_.fail(*dof_elements_[i],
+                  "the joint limits of DOF " + std::to_string(i) + " leave no common range");
       const double clamped = std::min(std::max(dof.default_value, dof.min), dof.max);
       if (clamped != dof.default_value)
         hand_.warnings.push_back(doc_.file().string() + ": defaultValue of DOF " +
@@ -230,7 +239,8 @@ class HandReader {
     }
     const BodyDescription& body = cached->second;
     Link link;
-    link.name = chain < 0 ? "palm" : "chain" + std::to_string(chain) + "_link" + std::to_string(index);
+    link.name =
+        chain < 0 ? "palm" : "chain" + std::to_string(chain) + "_link" + std::to_string(index);
     link.body = body_file.stem().string();
     link.source_file = body_file.string();
     link.chain = chain;

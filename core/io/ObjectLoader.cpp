@@ -22,10 +22,10 @@ ObjectModel loadObject(const std::filesystem::path& file, const ObjectLoadOption
     if (!(options.bare_mesh_scale > 0))
       throw LoadError(file.string(), "", "mesh scale must be positive");
     if (!friction.knows(options.bare_mesh_material))
-      throw LoadError(file.string(), "",
-                      "unknown material '" + options.bare_mesh_material + "'");
+      throw LoadError(file.string(), "", "unknown material '" + options.bare_mesh_material + "'");
     object.mesh = loadMesh(file);
     for (auto& v : object.mesh.vertices) v *= options.bare_mesh_scale;
+    checkMeshExtent(object.mesh, file.string());
     object.material.name = options.bare_mesh_material;
   }
   object.cog = cog ? *cog : surfaceCentroid(object.mesh);

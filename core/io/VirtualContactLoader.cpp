@@ -2,6 +2,9 @@
 
 #include <tinyxml2.h>
 
+#include <algorithm>
+#include <limits>
+
 #include "core/io/XmlDocument.h"
 
 namespace evograsp::io {
@@ -15,12 +18,13 @@ std::vector<VirtualContact> loadVirtualContacts(const std::filesystem::path& fil
   for (const auto* e = root.FirstChildElement("virtual_contact"); e;
        e = e->NextSiblingElement("virtual_contact")) {
     VirtualContact c;
-    const double finger = doc.childNumber(*e, "finger_number");
-    const double link = doc.childNumber(*e, "link_number");
-    c.link = hand.findLink(finger < 0 ? -1 : static_cast<int>(finger), static_cast<int>(link));
+    const int chains = static_cast<int>(hand.chains.size());
+    const int finger = doc.childInteger(*e, "finger_number", -1, std::max(chains - 1, -1));
+    const int link = doc.childInteger(*e, "link_number", 0, std::numeric_limits<int>::max());
+    c.link = hand.findLink(finger, finger < 0 ? 0 : link);
     if (c.link < 0)
-      doc.fail(*e, "finger " + std::to_string(static_cast<int>(finger)) + ", link " +
-                       std::to_string(static_cast<int>(link)) + " is not a link of the hand");
+      doc.fail(*e, "finger " + std::to_string(finger) + ", link " + std::to_string(link) +
+                       " is not a link of the hand");
     c.p_L = doc.vector3(doc.child(*e, "location"));
     const Eigen::Vector3d n = doc.vector3(doc.child(*e, "normal"));
     if (n.norm() < 1e-9) doc.fail(doc.child(*e, "normal"), "zero normal");

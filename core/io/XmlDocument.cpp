@@ -30,10 +30,22 @@ std::optional<double> parseNumber(const std::string& text) {
   return value;
 }
 
+std::optional<int> parseInteger(const std::string& text, int lo, int hi) {
+  const auto value = parseNumber(text);
+  // Range first, on the double: the cast is only defined for values an int can hold.
+  if (!value || *value < lo || *value > hi || *value != std::floor(*value)) return std::nullopt;
+  return static_cast<int>(*value);
+}
+
+namespace {
+std::string integerRange(int lo, int hi) {
+  return "a whole number from " + std::to_string(lo) + " to " + std::to_string(hi);
+}
+}  // namespace
+
 XmlDocument::XmlDocument(const std::filesystem::path& file)
     : file_(file), doc_(std::make_unique<tinyxml2::XMLDocument>()) {
-  if (!std::filesystem::exists(file))
-    throw LoadError(file.string(), "", "file not found");
+  if (!std::filesystem::exists(file)) throw LoadError(file.string(), "", "file not found");
   if (doc_->LoadFile(file.c_str()) != tinyxml2::XML_SUCCESS) {
     std::ostringstream msg;
     msg << "malformed XML";
@@ -115,13 +127,35 @@ double XmlDocument::attributeNumber(const tinyxml2::XMLElement& element, const c
   const char* value = element.Attribute(name);
   if (!value) fail(element, std::string("missing attribute '") + name + "'");
   const auto parsed = parseNumber(value);
-  if (!parsed) fail(element, std::string("attribute '") + name + "' is not a number: '" + value + "'");
+  if (!parsed)
+    fail(element, std::string("attribute '") + name + "' is not a number: '" + value + "'");
+  return *parsed;
+}
+
+int XmlDocument::integerAttribute(const tinyxml2::XMLElement& element, const char* name, int lo,
+                                  int hi) const {
+  const char* value = element.Attribute(name);
+  if (!value) fail(element, std::string("missing attribute '") + name + "'");
+  const auto parsed = parseInteger(value, lo, hi);
+  if (!parsed)
+    fail(element, std::string("attribute '") + name + "' is '" + value + "'; expected " +
+                      integerRange(lo, hi));
+  return *parsed;
+}
+
+int XmlDocument::childInteger(const tinyxml2::XMLElement& parent, const char* name, int lo,
+                              int hi) const {
+  const tinyxml2::XMLElement& c = child(parent, name);
+  const std::string t = text(c);
+  const auto parsed = parseInteger(t, lo, hi);
+  if (!parsed) fail(c, "found '" + t + "'; expected " + integerRange(lo, hi));
   return *parsed;
 }
 
 Eigen::Isometry3d XmlDocument::transform(const tinyxml2::XMLElement& element) const {
   Eigen::Isometry3d total = Eigen::Isometry3d::Identity();
-  for (const tinyxml2::XMLElement* e = element.FirstChildElement(); e; e = e->NextSiblingElement()) {
+  for (const tinyxml2::XMLElement* e = element.FirstChildElement(); e;
+       e = e->NextSiblingElement()) {
     const std::string kind = e->Name();
     Eigen::Isometry3d step = Eigen::Isometry3d::Identity();
     if (kind == "translation") {

@@ -39,6 +39,10 @@ class XmlDocument {
   std::vector<double> numbers(const tinyxml2::XMLElement& element, std::size_t expected) const;
   Eigen::Vector3d vector3(const tinyxml2::XMLElement& element) const;
   double attributeNumber(const tinyxml2::XMLElement& element, const char* name) const;
+  // Counts and indices: the value must be a whole number from lo to hi. Checked before any
+  // conversion, so 1e300, 2^31 or 0.5 are refused with the value named, not cast.
+  int integerAttribute(const tinyxml2::XMLElement& element, const char* name, int lo, int hi) const;
+  int childInteger(const tinyxml2::XMLElement& parent, const char* name, int lo, int hi) const;
   // A GraspIt! <transform>: children composed left to right, rotations in degrees.
   Eigen::Isometry3d transform(const tinyxml2::XMLElement& element) const;
 
@@ -49,5 +53,9 @@ class XmlDocument {
 
 // Parses a whole string as one floating-point number (no trailing garbage, finite).
 std::optional<double> parseNumber(const std::string& text);
+
+// A whole number from lo to hi written as digits or as a number with no fraction ("3", "3.0",
+// "-1"); nullopt for anything else, including values beyond the range.
+std::optional<int> parseInteger(const std::string& text, int lo, int hi);
 
 }  // namespace evograsp::io

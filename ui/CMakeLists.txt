@@ -13,6 +13,7 @@ add_library(evograsp_ui STATIC
   PlanRunner.cpp
   PlannerDialog.cpp
   PlannerSettings.cpp
+  ProblemLoader.cpp
   Session.cpp
   ValidatedField.cpp)
 set_target_properties(evograsp_ui PROPERTIES AUTOMOC ON)

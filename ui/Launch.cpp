@@ -23,6 +23,8 @@ void configure(QCommandLineParser& p) {
   p.addOption({"generations", "GA generations instead of the thesis's 5000.", "G"});
   p.addOption({"screenshot", "Save the 3D view as PNG (after planning, with --plan).", "FILE"});
   p.addOption({"quit", "Exit when the scripted steps are done."});
+  p.addOption(
+      {"quit-after-show", "Exit as soon as the window is shown (prints how long that took)."});
 }
 }  // namespace
 
@@ -43,6 +45,7 @@ QString parseLaunchOptions(const QStringList& arguments, LaunchOptions& o) {
   o.object = p.value("object");
   o.plan = p.isSet("plan");
   o.quit = p.isSet("quit");
+  o.quit_after_show = p.isSet("quit-after-show");
   o.screenshot = p.value("screenshot");
   if (p.isSet("generations")) {
     bool ok = false;
@@ -64,7 +67,14 @@ ScriptedLaunch::ScriptedLaunch(MainWindow& window, LaunchOptions options, QObjec
 }
 
 bool ScriptedLaunch::load() {
-  return window_.openProblem(options_.hand, options_.object);
+  connect(&window_, &MainWindow::problemReady, this, [this] {
+    loaded_ = true;
+    if (run_requested_) proceed();
+  });
+  connect(&window_, &MainWindow::problemFailed, this, [this] {
+    if (!loaded_) finish(1);
+  });
+  return window_.openProblemInBackground(options_.hand, options_.object);
 }
 
 void ScriptedLaunch::whenViewReady(std::function<void()> next) {
@@ -76,6 +86,13 @@ void ScriptedLaunch::whenViewReady(std::function<void()> next) {
 }
 
 void ScriptedLaunch::run() {
+  run_requested_ = true;
+  if (loaded_) proceed();
+}
+
+void ScriptedLaunch::proceed() {
+  if (proceeded_ || finished_) return;
+  proceeded_ = true;
   PlannerDialog& dialog = *window_.plannerDialog();
   if (options_.generations) {
     PlannerSettings s = dialog.settings();

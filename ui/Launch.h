@@ -17,6 +17,8 @@ struct LaunchOptions {
   std::optional<long> generations;  // replaces the thesis's 5000 in the dialog
   QString screenshot;
   bool quit = false;
+  // Exit as soon as the window is first shown (for measuring how fast it appears).
+  bool quit_after_show = false;
 };
 
 // Returns an error message (empty on success). `arguments` includes the program name.
@@ -32,9 +34,10 @@ class ScriptedLaunch final : public QObject {
  public:
   ScriptedLaunch(MainWindow& window, LaunchOptions options, QObject* parent = nullptr);
 
-  // Loads the models; false when they cannot be read (the error is already on stderr).
+  // Starts loading the models in the background; false when it cannot start. A load that
+  // fails ends the launch with done(1) (the error is already on stderr).
   bool load();
-  // After show(): the plan, the screenshot, then done().
+  // After show(): once the models are in, the plan, the screenshot, then done().
   void run();
 
  signals:
@@ -42,6 +45,7 @@ class ScriptedLaunch final : public QObject {
   void done(int exit_code);
 
  private:
+  void proceed();
   void afterPlan();
   void finish(int exit_code);
   void whenViewReady(std::function<void()> next);
@@ -50,6 +54,9 @@ class ScriptedLaunch final : public QObject {
   LaunchOptions options_;
   bool failed_ = false;
   bool finished_ = false;
+  bool loaded_ = false;
+  bool run_requested_ = false;
+  bool proceeded_ = false;
 };
 
 }  // namespace evograsp::ui

@@ -19,6 +19,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QOpenGLWidget>
+#include <QProgressBar>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTableWidget>
@@ -36,6 +37,7 @@
 #include "ui/EigengraspDialog.h"
 #include "ui/ModelChooser.h"
 #include "ui/PlannerDialog.h"
+#include "ui/ProblemLoader.h"
 #include "ui/Session.h"
 
 namespace evograsp::ui {
@@ -165,6 +167,26 @@ MainWindow::MainWindow(std::unique_ptr<GraspActions> grasp_actions, QWidget* par
                                       : tr(kNeedsFinalGrasp));
   statusBar()->addWidget(hand_status_, 1);
   statusBar()->addPermanentWidget(quality_);
+  load_progress_ = new QProgressBar;
+  load_progress_->setObjectName("loadProgress");
+  load_progress_->setRange(0, 0);  // busy: the stages have no known length
+  load_progress_->setMaximumWidth(160);
+  load_progress_->setVisible(false);
+  statusBar()->addPermanentWidget(load_progress_);
+  loader_ = new ProblemLoader(this);
+  connect(loader_, &ProblemLoader::progress, this, &MainWindow::setLoadingStage);
+  connect(loader_, &ProblemLoader::loaded, this,
+          [this](std::shared_ptr<const GraspProblem> problem, const QString& hand,
+                 const QString& object) {
+            setLoadingStage({});
+            adopt(std::move(problem), hand, object);
+            emit problemReady();
+          });
+  connect(loader_, &ProblemLoader::failed, this, [this](const QString& message) {
+    setLoadingStage({});
+    report(tr("Cannot open the model"), message);
+    emit problemFailed(message);
+  });
 
   buildMenus();
   resize(1100, 800);
@@ -292,30 +314,59 @@ bool MainWindow::openObject(const QString& spec) {
   return openProblem(hand_spec_.isEmpty() ? QStringLiteral("barrett") : hand_spec_, spec);
 }
 
+void MainWindow::openHandInBackground(const QString& spec) {
+  if (!openProblemInBackground(spec,
+                               object_spec_.isEmpty() ? QStringLiteral("glass") : object_spec_))
+    statusBar()->showMessage(tr("Still loading; try again when it is done"), 5000);
+}
+
+void MainWindow::openObjectInBackground(const QString& spec) {
+  if (!openProblemInBackground(hand_spec_.isEmpty() ? QStringLiteral("barrett") : hand_spec_, spec))
+    statusBar()->showMessage(tr("Still loading; try again when it is done"), 5000);
+}
+
 bool MainWindow::openProblem(const QString& hand_spec, const QString& object_spec) {
-  const QString hand_id = canonicalSpec(hand_spec), object_id = canonicalSpec(object_spec);
+  const ProblemRequest request{canonicalSpec(hand_spec), canonicalSpec(object_spec), problem_,
+                               hand_spec_, object_spec_};
   std::shared_ptr<const GraspProblem> problem;
   try {
     const WaitCursor wait;
-    const auto resources = io::ResourceLocator::fromEnvironment();
-    // Only what changed is read again; the other model is copied from the current problem.
-    HandModel hand = problem_ && hand_id == hand_spec_
-                         ? problem_->hand()
-                         : io::loadHand(resources.hand(hand_id.toStdString()));
-    ObjectModel object = problem_ && object_id == object_spec_
-                             ? problem_->object()
-                             : io::loadObject(resources.object(object_id.toStdString()));
-    problem = std::make_shared<const GraspProblem>(std::move(hand), std::move(object));
+    problem = loadProblem(request);
   } catch (const std::exception& e) {
     report(tr("Cannot open the model"), QString::fromStdString(e.what()));
     return false;
   }
+  adopt(std::move(problem), request.hand_spec, request.object_spec);
+  return true;
+}
+
+bool MainWindow::openProblemInBackground(const QString& hand_spec, const QString& object_spec) {
+  if (!loader_->start({canonicalSpec(hand_spec), canonicalSpec(object_spec), problem_, hand_spec_,
+                       object_spec_}))
+    return false;
+  setLoadingStage(tr("Loading %1 and %2…").arg(hand_spec, object_spec));
+  return true;
+}
+
+bool MainWindow::loading() const {
+  return loader_->busy();
+}
+
+void MainWindow::setLoadingStage(const QString& stage) {
+  load_progress_->setVisible(!stage.isEmpty());
+  if (stage.isEmpty())
+    statusBar()->clearMessage();
+  else
+    statusBar()->showMessage(stage);
+}
+
+void MainWindow::adopt(std::shared_ptr<const GraspProblem> problem, const QString& hand_id,
+                       const QString& object_id) {
   // A plan of the old problem would fill the table with states of another hand.
   planner_->runner().stopAndWait();
   install(std::move(problem), hand_id, object_id);
   if (QFileInfo(hand_id).isFile()) rememberRecent(kRecentHands, hand_id);
   if (QFileInfo(object_id).isFile()) rememberRecent(kRecentObjects, object_id);
-  return true;
 }
 
 void MainWindow::install(std::shared_ptr<const GraspProblem> problem, const QString& hand_spec,
@@ -523,13 +574,13 @@ bool MainWindow::loadSession(const QString& file) {
 void MainWindow::chooseHand() {
   ModelChooser chooser(ModelChooser::Kind::Hand,
                        toQt(io::ResourceLocator::fromEnvironment().handNames()), this);
-  if (chooser.exec() == QDialog::Accepted) openHand(chooser.choice());
+  if (chooser.exec() == QDialog::Accepted) openHandInBackground(chooser.choice());
 }
 
 void MainWindow::chooseObject() {
   ModelChooser chooser(ModelChooser::Kind::Object,
                        toQt(io::ResourceLocator::fromEnvironment().objectNames()), this);
-  if (chooser.exec() == QDialog::Accepted) openObject(chooser.choice());
+  if (chooser.exec() == QDialog::Accepted) openObjectInBackground(chooser.choice());
 }
 
 void MainWindow::chooseSessionToLoad() {
@@ -569,10 +620,11 @@ void MainWindow::fillRecentMenu() {
   const QStringList hands = settings.value(kRecentHands).toStringList();
   const QStringList objects = settings.value(kRecentObjects).toStringList();
   for (const QString& h : hands)
-    recent_menu_->addAction(tr("Hand: %1").arg(h), this, [this, h] { openHand(h); });
+    recent_menu_->addAction(tr("Hand: %1").arg(h), this, [this, h] { openHandInBackground(h); });
   if (!hands.isEmpty() && !objects.isEmpty()) recent_menu_->addSeparator();
   for (const QString& o : objects)
-    recent_menu_->addAction(tr("Object: %1").arg(o), this, [this, o] { openObject(o); });
+    recent_menu_->addAction(tr("Object: %1").arg(o), this,
+                            [this, o] { openObjectInBackground(o); });
   if (hands.isEmpty() && objects.isEmpty())
     recent_menu_->addAction(tr("(none)"))->setEnabled(false);
 }
@@ -589,6 +641,7 @@ void MainWindow::showEvent(QShowEvent* event) {
   QMainWindow::showEvent(event);
   if (nudged_) return;
   nudged_ = true;
+  QTimer::singleShot(0, this, [this] { emit firstShown(); });
   // Under Xvfb without a window manager the GL area stays black until the window is resized
   // once after it is shown; a pixel and back is enough and invisible elsewhere.
   QTimer::singleShot(50, this, [this] {

@@ -15,6 +15,7 @@
 
 class QAction;
 class QLabel;
+class QProgressBar;
 class QMenu;
 class SoQtExaminerViewer;
 class SoSeparator;
@@ -31,6 +32,7 @@ namespace evograsp::ui {
 
 class EigengraspDialog;
 class PlannerDialog;
+class ProblemLoader;
 struct PlanProgress;
 
 // The evograsp main window: a Coin examiner viewer on a GraspScene, menus for models,
@@ -55,6 +57,11 @@ class MainWindow final : public QMainWindow {
   bool openHand(const QString& name_or_path);
   bool openObject(const QString& name_or_path);
   bool openProblem(const QString& hand, const QString& object);
+  // The same on a worker thread: returns at once (false when a load is already running) and
+  // ends in problemReady() once installed, or problemFailed() after reporting the error. The
+  // status bar shows the stage meanwhile.
+  bool openProblemInBackground(const QString& hand, const QString& object);
+  bool loading() const;
   QString handSpec() const { return hand_spec_; }
   QString objectSpec() const { return object_spec_; }
 
@@ -85,6 +92,12 @@ class MainWindow final : public QMainWindow {
   QAction* autoGraspAction() const { return auto_grasp_; }
   QAction* qualityAction() const { return quality_action_; }
 
+ signals:
+  void problemReady();
+  void problemFailed(const QString& message);
+  // Once, on the event-loop turn after the first show().
+  void firstShown();
+
  protected:
   void closeEvent(QCloseEvent* event) override;
   void showEvent(QShowEvent* event) override;
@@ -93,6 +106,13 @@ class MainWindow final : public QMainWindow {
   void buildMenus();
   void install(std::shared_ptr<const GraspProblem> problem, const QString& hand_spec,
                const QString& object_spec);
+  // install() plus what every successful open does (stop a running plan, remember the files).
+  void adopt(std::shared_ptr<const GraspProblem> problem, const QString& hand_spec,
+             const QString& object_spec);
+  void setLoadingStage(const QString& stage);
+  // The menus' way: in the background, the other model kept.
+  void openHandInBackground(const QString& spec);
+  void openObjectInBackground(const QString& spec);
   void report(const QString& title, const QString& message);
   void chooseHand();
   void chooseObject();
@@ -141,6 +161,8 @@ class MainWindow final : public QMainWindow {
   QAction* quality_action_ = nullptr;
   QLabel* quality_ = nullptr;
   QLabel* hand_status_ = nullptr;
+  ProblemLoader* loader_ = nullptr;
+  QProgressBar* load_progress_ = nullptr;  // busy indicator while loader_ runs
 };
 
 }  // namespace evograsp::ui

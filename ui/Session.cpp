@@ -8,14 +8,6 @@
 
 namespace evograsp::ui {
 
-namespace {
-
-double numberOr(const nlohmann::json& j, double fallback) {
-  return j.is_number() ? j.get<double>() : fallback;
-}
-
-}  // namespace
-
 nlohmann::json sessionJson(const Session& s, const SearchSpace& space) {
   nlohmann::json out = {{"format", "evograsp-session"},
                         {"version", 1},
@@ -52,18 +44,11 @@ Session sessionFromJson(const nlohmann::json& j) {
       r.planner = j.value("planner", std::string("ga"));
       r.seed = seed;
       readPlanCounters(j, r);
-      for (const auto& b : j.at("best")) {
-        ScoredState e;
-        e.energy = numberOr(b.at("energy"), std::numeric_limits<double>::infinity());
-        e.state = b.at("state").get<std::vector<double>>();
-        r.best.push_back(std::move(e));
-      }
-      if (j.contains("curves")) {
-        try {
-          r.curves = curvesFromJson(j.at("curves"));
-        } catch (const InvalidArgument& e) {
-          throw Error(std::string("session: ") + e.what());
-        }
+      try {
+        r.best = bestListFromJson(j.at("best"));
+        if (j.contains("curves")) r.curves = curvesFromJson(j.at("curves"));
+      } catch (const InvalidArgument& e) {
+        throw Error(std::string("session: ") + e.what());
       }
       s.result = std::move(r);
     }

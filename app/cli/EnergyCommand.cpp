@@ -1,41 +1,23 @@
+#include <iostream>
+
 #include "app/cli/Commands.h"
 #include "app/cli/ProblemArgs.h"
+#include "app/cli/StatesFile.h"
 #include "core/Errors.h"
 #include "core/energy/ContactEnergy.h"
 #include "core/evaluation/PreGraspEvaluator.h"
 
 namespace evograsp::cli {
 
-nlohmann::json runEnergy(const CommandLine& args) {
-  args.accept({"hand", "object", "scale", "state", "pose", "dofs"}, {"contacts"});
-  const bool by_state = args.has("state");
-  if (by_state == (args.has("pose") || args.has("dofs")))
-    throw UsageError{"'energy' needs either --state or both --pose and --dofs"};
-  if (!by_state && !(args.has("pose") && args.has("dofs")))
-    throw UsageError{"'energy' needs both --pose and --dofs"};
+namespace {
 
-  const auto problem = loadProblem(args);
-  const HandModel& hand = problem->hand();
-  const SearchSpace& space = problem->space();
-
-  Eigen::Isometry3d X_OH;
-  Eigen::VectorXd dofs(hand.dofCount());
-  std::vector<double> state(static_cast<std::size_t>(space.size()));
-  if (by_state) {
-    state = parseState(args, space);
-    X_OH = space.handPose(state.data());
-    space.dofValues(state.data(), dofs);
-  } else {
-    X_OH = parsePose(args);
-    dofs = parseDofs(args, hand);
-    space.stateFromPose(X_OH, dofs, state.data());
-  }
-
-  EvaluationScratch scratch(*problem);
-  const Evaluation e = evaluatePose(*problem, X_OH, dofs, scratch);
+nlohmann::json energyJson(const GraspProblem& problem, const StatePlacement& p, bool contacts,
+                          EvaluationScratch& scratch) {
+  const HandModel& hand = problem.hand();
+  const Evaluation e = evaluatePose(problem, p.X_OH, p.dofs, scratch);
   // The exact report visits every pair (no culling) so the list is complete.
   const CollisionReport report =
-      problem->collision().report(X_OH, scratch.hand.X_HL, scratch.collision);
+      problem.collision().report(p.X_OH, scratch.hand.X_HL, scratch.collision);
 
   nlohmann::json colliding = nlohmann::json::array();
   for (int l = 0; l < hand.linkCount(); ++l) {
@@ -45,29 +27,28 @@ nlohmann::json runEnergy(const CommandLine& args) {
   }
   nlohmann::json result = {
       {"legal", e.legal},
-      {"energy", e.legal ? nlohmann::json(contactEnergy(hand.virtual_contacts, X_OH,
-                                                         scratch.hand.X_HL,
-                                                         problem->distanceField()))
+      {"energy", e.legal ? nlohmann::json(contactEnergy(hand.virtual_contacts, p.X_OH,
+                                                        scratch.hand.X_HL, problem.distanceField()))
                          : nlohmann::json(nullptr)},
       {"colliding_links", colliding},
       {"collides_with_object", report.with_object != 0},
       {"self_collision", report.with_hand != 0},
-      {"pose", poseJson(X_OH)},
-      {"dofs", vectorJson(dofs)},
-      {"state", state},
+      {"pose", poseJson(p.X_OH)},
+      {"dofs", vectorJson(p.dofs)},
+      {"state", p.state},
       {"state_variables", nlohmann::json::array()}};
-  for (const auto& r : space.ranges()) result["state_variables"].push_back(r.name);
+  for (const auto& r : problem.space().ranges()) result["state_variables"].push_back(r.name);
   if (e.legal != !report.any())
     throw Error("internal: culled and exact collision checks disagree for this pose");
-  if (args.flag("contacts")) {
+  if (contacts) {
     nlohmann::json terms = nlohmann::json::array();
     for (const VirtualContact& c : hand.virtual_contacts) {
-      const Eigen::Isometry3d X_OL = X_OH * scratch.hand.X_HL[static_cast<std::size_t>(c.link)];
-      const Eigen::Vector3d p = X_OL * c.p_L;
+      const Eigen::Isometry3d X_OL = p.X_OH * scratch.hand.X_HL[static_cast<std::size_t>(c.link)];
+      const Eigen::Vector3d point = X_OL * c.p_L;
       const ContactTerm t =
-          contactTerm(p, X_OL.linear() * c.n_L, problem->distanceField().closest(p).point);
+          contactTerm(point, X_OL.linear() * c.n_L, problem.distanceField().closest(point).point);
       terms.push_back({{"link", hand.links[static_cast<std::size_t>(c.link)].name},
-                       {"point", {p.x(), p.y(), p.z()}},
+                       {"point", {point.x(), point.y(), point.z()}},
                        {"distance", t.distance},
                        {"alignment", t.alignment},
                        {"energy", t.energy}});
@@ -75,6 +56,47 @@ nlohmann::json runEnergy(const CommandLine& args) {
     result["contacts"] = terms;
   }
   return result;
+}
+
+}  // namespace
+
+nlohmann::json runEnergy(const CommandLine& args) {
+  args.accept({"hand", "object", "scale", "state", "pose", "dofs", "states"},
+              {"contacts", "no-cache"});
+  const bool by_state = args.has("state");
+  const bool by_file = args.has("states");
+  if (int(by_state) + int(args.has("pose") || args.has("dofs")) + int(by_file) != 1)
+    throw UsageError{"'energy' needs one of --state, --pose with --dofs, or --states FILE"};
+  if (!by_state && !by_file && !(args.has("pose") && args.has("dofs")))
+    throw UsageError{"'energy' needs both --pose and --dofs"};
+
+  const auto problem = loadProblem(args);
+  EvaluationScratch scratch(*problem);
+  const bool contacts = args.flag("contacts");
+  if (by_file) {
+    const std::string file = args.required("states");
+    const std::size_t failed = runStatesFile(
+        file, *problem,
+        [&](const StatePlacement& p) { return energyJson(*problem, p, contacts, scratch); },
+        std::cout);
+    if (failed > 0) throw LinesFailed(file, failed);
+    return nlohmann::json(nlohmann::json::value_t::discarded);
+  }
+
+  StatePlacement p;
+  p.dofs.resize(problem->hand().dofCount());
+  const SearchSpace& space = problem->space();
+  if (by_state) {
+    p.state = parseState(args, space);
+    p.X_OH = space.handPose(p.state.data());
+    space.dofValues(p.state.data(), p.dofs);
+  } else {
+    p.X_OH = parsePose(args);
+    p.dofs = parseDofs(args, problem->hand());
+    p.state.resize(static_cast<std::size_t>(space.size()));
+    space.stateFromPose(p.X_OH, p.dofs, p.state.data());
+  }
+  return energyJson(*problem, p, contacts, scratch);
 }
 
 }  // namespace evograsp::cli

@@ -11,6 +11,8 @@
 namespace evograsp::cli {
 
 // --hand, --object (and --scale for bare meshes) → a ready GraspProblem. Progress on stderr.
+// The object's distance field comes from the build cache (BuildCache::defaultDirectory())
+// unless the flag --no-cache is given; commands calling this accept that flag.
 std::unique_ptr<GraspProblem> loadProblem(const CommandLine& args);
 
 // "--pose tx ty tz qw qx qy qz": mm and a unit quaternion (w first). A quaternion within 1e-3
@@ -22,5 +24,12 @@ Eigen::VectorXd parseDofs(const CommandLine& args, const HandModel& hand,
 // "--state v0 v1 ...": a chromosome of the problem's search space, checked against its ranges.
 std::vector<double> parseState(const CommandLine& args, const SearchSpace& space,
                                const std::string& option = "state");
+
+// The checks behind parseDofs and parseState, for values from elsewhere (a --states line);
+// `what` names the values in errors.
+Eigen::VectorXd checkedDofs(const std::vector<double>& v, const HandModel& hand,
+                            const std::string& what);
+std::vector<double> checkedState(std::vector<double> v, const SearchSpace& space,
+                                 const std::string& what);
 
 }  // namespace evograsp::cli

@@ -1,27 +1,44 @@
+#include <iostream>
+
 #include "app/cli/Commands.h"
 #include "app/cli/ProblemArgs.h"
+#include "app/cli/StatesFile.h"
 #include "core/Errors.h"
 #include "core/grasp/FinalGrasp.h"
 
 namespace evograsp::cli {
 
+namespace {
+
+nlohmann::json qualityJson(const GraspProblem& problem, const StatePlacement& p,
+                           const FinalGraspOptions& options, EvaluationScratch& scratch,
+                           GraspWrenchSpace& wrench_space) {
+  const FinalGrasp f = evaluateFinalGrasp(problem, p.X_OH, p.dofs, options, scratch, wrench_space);
+  nlohmann::json result = finalGraspJson(f, problem.hand());
+  result["joint_values"] = vectorJson(f.grasp.joint_values);
+  result["pre_grasp_collides"] = f.grasp.pre_grasp_collides;
+  result["approach_mm"] = f.grasp.approach_mm;
+  result["approach_made_contact"] = f.grasp.approach_made_contact;
+  result["wrench_count"] = f.quality.wrench_count;
+  std::string note = f.grasp.note;
+  if (problem.objectInverted())
+    note += std::string(note.empty() ? "" : "; ") +
+            "the object's mesh is inside out (faces point inward); contact normals were flipped";
+  if (!f.quality.note.empty()) note += std::string(note.empty() ? "" : "; ") + f.quality.note;
+  result["note"] = note;
+  return result;
+}
+
+}  // namespace
+
 nlohmann::json runQuality(const CommandLine& args) {
-  args.accept({"hand", "object", "scale", "pose", "dofs", "state", "approach-mm"},
-              {"no-approach", "no-close", "point-contacts"});
-  const auto problem = loadProblem(args);
-  const HandModel& hand = problem->hand();
-  Eigen::Isometry3d X_OH;
-  Eigen::VectorXd dofs(hand.dofCount());
-  if (args.has("state")) {
-    const auto state = parseState(args, problem->space());
-    X_OH = problem->space().handPose(state.data());
-    problem->space().dofValues(state.data(), dofs);
-  } else {
-    if (!args.has("pose") || !args.has("dofs"))
-      throw UsageError{"'quality' needs --pose and --dofs (or --state)"};
-    X_OH = parsePose(args);
-    dofs = parseDofs(args, hand);
-  }
+  args.accept({"hand", "object", "scale", "pose", "dofs", "state", "states", "approach-mm"},
+              {"no-approach", "no-close", "point-contacts", "no-cache"});
+  const bool by_file = args.has("states");
+  if (by_file && (args.has("state") || args.has("pose") || args.has("dofs")))
+    throw UsageError{"'quality' takes --states FILE or one placement, not both"};
+  if (!by_file && !args.has("state") && (!args.has("pose") || !args.has("dofs")))
+    throw UsageError{"'quality' needs --pose and --dofs (or --state, or --states FILE)"};
   FinalGraspOptions options;
   options.execution.approach = !args.flag("no-approach");
   options.execution.close = !args.flag("no-close");
@@ -31,23 +48,32 @@ nlohmann::json runQuality(const CommandLine& args) {
   }
   options.contacts.soft_fingers = !args.flag("point-contacts");
 
+  const auto problem = loadProblem(args);
   EvaluationScratch scratch(*problem);
   GraspWrenchSpace wrench_space;
-  const FinalGrasp f = evaluateFinalGrasp(*problem, X_OH, dofs, options, scratch, wrench_space);
+  if (by_file) {
+    const std::string file = args.required("states");
+    const std::size_t failed = runStatesFile(
+        file, *problem,
+        [&](const StatePlacement& p) {
+          return qualityJson(*problem, p, options, scratch, wrench_space);
+        },
+        std::cout);
+    if (failed > 0) throw LinesFailed(file, failed);
+    return nlohmann::json(nlohmann::json::value_t::discarded);
+  }
 
-  nlohmann::json result = finalGraspJson(f, hand);
-  result["joint_values"] = vectorJson(f.grasp.joint_values);
-  result["pre_grasp_collides"] = f.grasp.pre_grasp_collides;
-  result["approach_mm"] = f.grasp.approach_mm;
-  result["approach_made_contact"] = f.grasp.approach_made_contact;
-  result["wrench_count"] = f.quality.wrench_count;
-  std::string note = f.grasp.note;
-  if (problem->objectInverted())
-    note += std::string(note.empty() ? "" : "; ") +
-            "the object's mesh is inside out (faces point inward); contact normals were flipped";
-  if (!f.quality.note.empty()) note += std::string(note.empty() ? "" : "; ") + f.quality.note;
-  result["note"] = note;
-  return result;
+  StatePlacement p;
+  p.dofs.resize(problem->hand().dofCount());
+  if (args.has("state")) {
+    p.state = parseState(args, problem->space());
+    p.X_OH = problem->space().handPose(p.state.data());
+    problem->space().dofValues(p.state.data(), p.dofs);
+  } else {
+    p.X_OH = parsePose(args);
+    p.dofs = parseDofs(args, problem->hand());
+  }
+  return qualityJson(*problem, p, options, scratch, wrench_space);
 }
 
 }  // namespace evograsp::cli

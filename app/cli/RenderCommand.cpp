@@ -62,36 +62,24 @@ Placement sessionPlacement(const std::string& file, const nlohmann::json& j,
     fail("no 'best' list; expected the output of 'evograsp-cli plan --out'");
   if (j["best"].empty()) fail("the plan found no grasp ('best' is empty)");
   const nlohmann::json& best = j["best"][0];
-  const auto numbers = [&](const nlohmann::json& v, std::size_t n, const std::string& name) {
-    if (!v.is_array() || (n && v.size() != n))
-      fail("best[0]." + name + " must be an array" +
-           (n ? " of " + std::to_string(n) + " numbers" : ""));
-    std::vector<double> out;
-    for (const auto& x : v) {
-      if (!x.is_number() || !std::isfinite(x.get<double>()))
-        fail("best[0]." + name + " holds a value that is not a finite number");
-      out.push_back(x.get<double>());
-    }
-    return out;
-  };
-  if (!best.is_object() || !best.contains("pose") || !best["pose"].is_object() ||
-      !best.contains("dofs"))
+  if (!best.is_object() || !best.contains("pose") || !best.contains("dofs"))
     fail("best[0] needs 'pose' {t_mm, q_wxyz} and 'dofs'");
-  const auto t = numbers(best["pose"].value("t_mm", nlohmann::json()), 3, "pose.t_mm");
-  const auto q = numbers(best["pose"].value("q_wxyz", nlohmann::json()), 4, "pose.q_wxyz");
   const HandModel& hand = problem.hand();
-  const auto d = numbers(best["dofs"], static_cast<std::size_t>(hand.dofCount()), "dofs");
-  Eigen::Quaterniond rotation(q[0], q[1], q[2], q[3]);
-  if (std::abs(rotation.norm() - 1.0) > 1e-3) fail("best[0].pose.q_wxyz is not a unit quaternion");
+  Placement p;
+  try {
+    p.X_OH = poseFromJson(best["pose"]);
+    const auto d = numbersFromJson(best["dofs"], "dofs");
+    if (static_cast<int>(d.size()) != hand.dofCount())
+      fail("best[0].dofs must be an array of " + std::to_string(hand.dofCount()) + " numbers");
+    p.dofs = Eigen::Map<const Eigen::VectorXd>(d.data(), static_cast<Eigen::Index>(d.size()));
+  } catch (const InvalidArgument& e) {
+    fail(std::string("best[0].") + e.what());
+  }
   if (j.contains("hand") && j["hand"].is_string() && j["hand"].get<std::string>() != hand.name)
     std::cerr << "warning: " << file << " was planned for hand '" << j["hand"].get<std::string>()
               << "', rendering it on '" << hand.name << "'\n";
 
-  Placement p;
   p.source = "session";
-  p.X_OH.linear() = rotation.normalized().toRotationMatrix();
-  p.X_OH.translation() = Eigen::Vector3d(t[0], t[1], t[2]);
-  p.dofs = Eigen::Map<const Eigen::VectorXd>(d.data(), static_cast<Eigen::Index>(d.size()));
   // The plan prints DOFs with limited precision; a hair outside a limit is not an error.
   hand.clampDofs(p.dofs);
   if (best.contains("energy") && best["energy"].is_number())
@@ -123,7 +111,7 @@ void lookAtHand(const Eigen::Vector3d& object_centre, const Eigen::Vector3d& han
 nlohmann::json runRender(const CommandLine& args) {
   args.accept(
       {"hand", "object", "scale", "pose", "dofs", "state", "session", "out", "size", "label"},
-      {"virtual-contacts"});
+      {"virtual-contacts", "no-cache"});
   const int sources =
       int(args.has("pose") || args.has("dofs")) + int(args.has("state")) + int(args.has("session"));
   if (sources > 1) throw UsageError{"'render' takes one of --pose/--dofs, --state or --session"};

@@ -17,6 +17,14 @@ const char* kUsage =
     "\"d...\")\n"
     "         [--contacts]                      legality and contact energy Q_pre of one hand "
     "placement\n"
+    "  energy|quality ... --states FILE|-      many placements in one call: JSON lines in, one\n"
+    "                                           JSON line out per line (with \"line\"; a bad "
+    "line\n"
+    "                                           gives {\"line\", \"error\"}, exit 1 at the end)\n"
+    "  --no-cache                               (energy, quality, plan, render) rebuild the "
+    "object's\n"
+    "                                           distance field instead of reading "
+    "~/.cache/evograsp\n"
     "  plan --hand H --object O [--planner evo|ga|sa|random] [--population N] [--generations G]\n"
     "       [--chains M] [--chain-steps S] [--epoch-steps E] [--selection F] [--selection-start "
     "F]\n"
@@ -56,7 +64,9 @@ int main(int argc, char** argv) {
     }
     const auto it = commands.find(args.command());
     if (it == commands.end()) throw UsageError{"unknown command '" + args.command() + "'"};
-    std::cout << it->second(args).dump(2) << "\n";
+    // A command that streams its output (--states) has printed it already.
+    const nlohmann::json result = it->second(args);
+    if (!result.is_discarded()) std::cout << result.dump(2) << "\n";
     return 0;
   } catch (const UsageError& e) {
     std::cerr << "evograsp-cli: " << e.message << "\n" << kUsage;

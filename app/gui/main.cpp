@@ -1,5 +1,6 @@
 // evograsp: the desktop application. Thin: options, the window, the scripted steps.
 #include <QApplication>
+#include <chrono>
 #include <iostream>
 
 #include "ui/CoreGraspActions.h"
@@ -7,6 +8,10 @@
 #include "ui/MainWindow.h"
 
 int main(int argc, char** argv) {
+  const auto started = std::chrono::steady_clock::now();
+  const auto elapsed = [started] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  };
   QApplication app(argc, argv);
   QApplication::setOrganizationName("EvoGrasp");
   QApplication::setApplicationName("evograsp");
@@ -25,6 +30,16 @@ int main(int argc, char** argv) {
 
   evograsp::ui::MainWindow window(std::make_unique<evograsp::ui::CoreGraspActions>());
   evograsp::ui::ScriptedLaunch launch(window, options);
+  // Timings on stderr, for the start-up benchmark (bench/gui_startup.sh).
+  QObject::connect(&window, &evograsp::ui::MainWindow::firstShown, &app, [&] {
+    std::cerr << "evograsp: window shown after " << elapsed() << " s\n";
+    if (options.quit_after_show) QApplication::exit(0);
+  });
+  bool first_load = true;
+  QObject::connect(&window, &evograsp::ui::MainWindow::problemReady, &app, [&] {
+    if (first_load) std::cerr << "evograsp: models loaded after " << elapsed() << " s\n";
+    first_load = false;
+  });
   if (!launch.load()) return 1;
   int exit_code = 0;
   QObject::connect(&launch, &evograsp::ui::ScriptedLaunch::done, &app, [&](int code) {
@@ -37,5 +52,5 @@ int main(int argc, char** argv) {
   window.show();
   launch.run();
   const int loop = QApplication::exec();
-  return options.quit ? exit_code : loop;
+  return options.quit && !options.quit_after_show ? exit_code : loop;
 }

@@ -1,6 +1,9 @@
 #include "core/evaluation/GraspProblem.h"
 
 #include <algorithm>
+#include <future>
+
+#include "core/cache/CachedDistanceField.h"
 
 namespace evograsp {
 
@@ -8,9 +11,15 @@ GraspProblem::GraspProblem(HandModel hand, ObjectModel object, GraspProblemOptio
     : hand_(std::move(hand)),
       object_(std::move(object)),
       space_(options.space ? *options.space : SearchSpace::forHand(hand_)),
-      field_(std::make_unique<MeshDistanceField>(object_.mesh, options.distance_field)),
-      collision_(std::make_unique<HandCollisionModel>(hand_, object_.mesh, options.collision)),
       object_inverted_(signedVolume(object_.mesh) < 0) {
+  // The collision model does not need the field: built beside it, it hides behind a field read
+  // from the cache (a few tenths of a second each). The future waits in its destructor, also
+  // when the field throws.
+  auto collision = std::async(std::launch::async, [this, &options] {
+    return std::make_unique<const HandCollisionModel>(hand_, object_.mesh, options.collision);
+  });
+  field_ = cachedDistanceField(object_.mesh, options.distance_field, options.cache, options.pool);
+  collision_ = collision.get();
   gap_bounds_.reserve(hand_.links.size());
   for (const Link& link : hand_.links) gap_bounds_.emplace_back(link.mesh);
   const int max_amplitudes =

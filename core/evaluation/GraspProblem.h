@@ -15,6 +15,9 @@
 
 namespace evograsp {
 
+class BuildCache;
+class ThreadPool;
+
 struct GraspProblemOptions {
   MeshDistanceFieldOptions distance_field;
   HandCollisionOptions collision;
@@ -25,6 +28,10 @@ struct GraspProblemOptions {
   // made-up amplitudes: +44% per state after 150k states), though GA runs still gain; hence 2.
   int self_cells_max_amplitudes = 2;
   SelfCollisionCellsOptions self_cells;
+  // Where the object's distance field is kept between runs (null: built afresh every time).
+  const BuildCache* cache = nullptr;
+  // Where parallel builds run (null: a pool of the hardware's threads for the build).
+  ThreadPool* pool = nullptr;
 };
 
 // Everything immutable about planning one hand on one object: the models, the search space and

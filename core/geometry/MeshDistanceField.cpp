@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "core/Errors.h"
+#include "core/parallel/ThreadPool.h"
 
 namespace evograsp {
 
@@ -120,7 +121,7 @@ Aabb MeshDistanceField::Grid::bounds() const {
   return box;
 }
 
-MeshDistanceField::MeshDistanceField(const TriangleMesh& mesh, Options options) {
+MeshDistanceField::MeshDistanceField(const TriangleMesh& mesh, Options options, ThreadPool* pool) {
   if (mesh.empty()) throw InvalidArgument("MeshDistanceField: the mesh has no triangles");
   if (!(options.cell_mm > 0.0) || !(options.coarse_cell_mm > 0.0) || !(options.mid_cell_mm > 0.0) ||
       !std::isfinite(options.mid_cell_mm) || !std::isfinite(options.cell_mm) ||
@@ -180,19 +181,25 @@ MeshDistanceField::MeshDistanceField(const TriangleMesh& mesh, Options options) 
     // Centred on the mesh so the rounding up of the cell count is shared by both sides.
     grid.origin = mesh_bounds_.center() - 0.5 * dims.cast<double>() * cell;
   };
+  std::unique_ptr<ThreadPool> own_pool;
+  if (!pool) {
+    own_pool = std::make_unique<ThreadPool>(
+        static_cast<int>(std::max(1u, std::min(8u, std::thread::hardware_concurrency()))));
+    pool = own_pool.get();
+  }
   layout(fine_, options.margin_mm, options.cell_mm, kMaxFineCells);
-  fillGrid(fine_, nullptr, false, true);
+  fillGrid(fine_, nullptr, false, true, *pool);
   if (options.coarse_margin_mm > options.margin_mm) {
     if (options.mid_margin_mm > options.margin_mm &&
         options.mid_margin_mm < options.coarse_margin_mm) {
       layout(mid_, options.mid_margin_mm, options.mid_cell_mm, kMaxMidCells);
-      fillGrid(mid_, &fine_, false, true);
+      fillGrid(mid_, &fine_, false, true, *pool);
       if (mid_.candidates.size() * sizeof(Candidate) > kMaxMidBytes) mid_ = Grid{};
     }
     // Filled around the fine grid alone, as before the middle grid existed: its centre bounds
     // feed distanceLowerBound, which must not change with the middle grid.
     layout(coarse_, options.coarse_margin_mm, options.coarse_cell_mm, kMaxCoarseCells);
-    fillGrid(coarse_, &fine_, true, false);
+    fillGrid(coarse_, &fine_, true, false, *pool);
     if (coarse_.candidates.size() * sizeof(Candidate) > kMaxCoarseBytes) coarse_ = Grid{};
   }
 }
@@ -555,7 +562,8 @@ void MeshDistanceField::dropSharedFeatures(const Eigen::Vector3d& c, double half
   }
 }
 
-void MeshDistanceField::fillGrid(Grid& grid, const Grid* inner, bool refine, bool planes) const {
+void MeshDistanceField::fillGrid(Grid& grid, const Grid* inner, bool refine, bool planes,
+                                 ThreadPool& pool) const {
   const std::size_t cells = grid.cellCount();
   grid.bricks = (grid.dims.array() + 3) / 4;
   if (planes) grid.planes.assign(64 * static_cast<std::size_t>(grid.bricks.prod()), CellPlane{});
@@ -580,75 +588,86 @@ void MeshDistanceField::fillGrid(Grid& grid, const Grid* inner, bool refine, boo
   };
   std::vector<BlockResult> results(block_count);
   std::vector<std::uint32_t> counts(cells, 0);
-  std::atomic<std::size_t> next{0};
-
-  const auto worker = [&]() {
+  struct Scratch {
     std::vector<Near> block_near, near, kept;
-    int seed = -1;
-    for (std::size_t b = next++; b < block_count; b = next++) {
-      const Eigen::Vector3i bi(static_cast<int>(b % static_cast<std::size_t>(blocks.x())),
-                               static_cast<int>((b / static_cast<std::size_t>(blocks.x())) %
-                                                static_cast<std::size_t>(blocks.y())),
-                               static_cast<int>(b / (static_cast<std::size_t>(blocks.x()) *
-                                                     static_cast<std::size_t>(blocks.y()))));
-      const Eigen::Vector3i first = bi * kBlock;
-      const Eigen::Vector3i last = (first.array() + kBlock).min(grid.dims.array());
-      const Eigen::Vector3d lo = grid.origin + first.cast<double>() * grid.cell;
-      const Eigen::Vector3d hi = grid.origin + last.cast<double>() * grid.cell;
-      if (insideInner(lo, hi)) continue;
-      // The block is taken as a cube around its centre, which also covers a clipped block.
-      gather(0.5 * (lo + hi), kBlock * half_side, nullptr, false, seed, block_near);
+  };
+  std::vector<Scratch> scratch(static_cast<std::size_t>(pool.size()));
 
-      BlockResult& result = results[b];
-      for (int z = first.z(); z < last.z(); ++z)
-        for (int y = first.y(); y < last.y(); ++y)
-          for (int x = first.x(); x < last.x(); ++x) {
-            const std::size_t cell =
-                static_cast<std::size_t>(x) +
-                static_cast<std::size_t>(grid.dims.x()) *
-                    (static_cast<std::size_t>(y) +
-                     static_cast<std::size_t>(grid.dims.y()) * static_cast<std::size_t>(z));
-            const Eigen::Vector3d c = grid.centre(cell);
-            // Cells the inner grid answers entirely stay empty.
-            if (insideInner(c.array() - half_side, c.array() + half_side)) continue;
-            gather(c, half_side, &block_near, refine, seed, near);
-            std::sort(near.begin(), near.end(), [](const Near& l, const Near& r) {
-              return l.distance < r.distance ||
-                     (l.distance == r.distance && l.triangle < r.triangle);
-            });
-            const double eps = 1e-7 + 1e-9 * near.front().distance;
-            dropSharedFeatures(c, half_side, near, kept);
-            for (const Near& e : kept) {
-              // Rounded down so it stays a lower bound after the narrowing to float.
-              const float lb =
-                  std::nextafter(static_cast<float>(std::max(0.0, e.distance - eps)), 0.0f);
-              Candidate candidate{
-                  e.triangle, std::max(0.0f, lb), {0, 0, 0}, static_cast<std::int16_t>(e.feature)};
-              // On the triangle there is no supporting direction: a zero normal and a zero
-              // bound make the query test it.
-              if (e.distance > eps) {
-                const Eigen::Vector3d n = (c - e.point) / e.distance;
-                for (int k = 0; k < 3; ++k)
-                  candidate.normal[k] = static_cast<std::int16_t>(std::lround(n[k] * kNormalScale));
-              } else {
-                candidate.lower_bound = 0.0f;
+  // Blocks go in fixed runs, each starting its nearest-triangle seed afresh: the seed can
+  // decide between triangles at equal distance, so runs that do not depend on the thread count
+  // keep the field the same bit for bit however many threads build it (as the build cache
+  // assumes).
+  constexpr std::size_t kRun = 16;
+  const std::size_t runs = (block_count + kRun - 1) / kRun;
+  const auto fillRuns = [&](std::size_t first_run, std::size_t end_run, int worker) {
+    std::vector<Near>& block_near = scratch[static_cast<std::size_t>(worker)].block_near;
+    std::vector<Near>& near = scratch[static_cast<std::size_t>(worker)].near;
+    std::vector<Near>& kept = scratch[static_cast<std::size_t>(worker)].kept;
+    for (std::size_t run = first_run; run < end_run; ++run) {
+      int seed = -1;
+      for (std::size_t b = run * kRun; b < std::min(block_count, (run + 1) * kRun); ++b) {
+        const Eigen::Vector3i bi(static_cast<int>(b % static_cast<std::size_t>(blocks.x())),
+                                 static_cast<int>((b / static_cast<std::size_t>(blocks.x())) %
+                                                  static_cast<std::size_t>(blocks.y())),
+                                 static_cast<int>(b / (static_cast<std::size_t>(blocks.x()) *
+                                                       static_cast<std::size_t>(blocks.y()))));
+        const Eigen::Vector3i first = bi * kBlock;
+        const Eigen::Vector3i last = (first.array() + kBlock).min(grid.dims.array());
+        const Eigen::Vector3d lo = grid.origin + first.cast<double>() * grid.cell;
+        const Eigen::Vector3d hi = grid.origin + last.cast<double>() * grid.cell;
+        if (insideInner(lo, hi)) continue;
+        // The block is taken as a cube around its centre, which also covers a clipped block.
+        gather(0.5 * (lo + hi), kBlock * half_side, nullptr, false, seed, block_near);
+
+        BlockResult& result = results[b];
+        for (int z = first.z(); z < last.z(); ++z)
+          for (int y = first.y(); y < last.y(); ++y)
+            for (int x = first.x(); x < last.x(); ++x) {
+              const std::size_t cell =
+                  static_cast<std::size_t>(x) +
+                  static_cast<std::size_t>(grid.dims.x()) *
+                      (static_cast<std::size_t>(y) +
+                       static_cast<std::size_t>(grid.dims.y()) * static_cast<std::size_t>(z));
+              const Eigen::Vector3d c = grid.centre(cell);
+              // Cells the inner grid answers entirely stay empty.
+              if (insideInner(c.array() - half_side, c.array() + half_side)) continue;
+              gather(c, half_side, &block_near, refine, seed, near);
+              std::sort(near.begin(), near.end(), [](const Near& l, const Near& r) {
+                return l.distance < r.distance ||
+                       (l.distance == r.distance && l.triangle < r.triangle);
+              });
+              const double eps = 1e-7 + 1e-9 * near.front().distance;
+              dropSharedFeatures(c, half_side, near, kept);
+              for (const Near& e : kept) {
+                // Rounded down so it stays a lower bound after the narrowing to float.
+                const float lb =
+                    std::nextafter(static_cast<float>(std::max(0.0, e.distance - eps)), 0.0f);
+                Candidate candidate{e.triangle,
+                                    std::max(0.0f, lb),
+                                    {0, 0, 0},
+                                    static_cast<std::int16_t>(e.feature)};
+                // On the triangle there is no supporting direction: a zero normal and a zero
+                // bound make the query test it.
+                if (e.distance > eps) {
+                  const Eigen::Vector3d n = (c - e.point) / e.distance;
+                  for (int k = 0; k < 3; ++k)
+                    candidate.normal[k] =
+                        static_cast<std::int16_t>(std::lround(n[k] * kNormalScale));
+                } else {
+                  candidate.lower_bound = 0.0f;
+                }
+                result.candidates.push_back(candidate);
               }
-              result.candidates.push_back(candidate);
+              if (planes)
+                grid.planes[Grid::brickIndex(x, y, z, grid.bricks)] =
+                    cellPlane(near, c, half_side, eps);
+              result.cells.push_back(cell);
+              counts[cell] = static_cast<std::uint32_t>(kept.size());
             }
-            if (planes)
-              grid.planes[Grid::brickIndex(x, y, z, grid.bricks)] =
-                  cellPlane(near, c, half_side, eps);
-            result.cells.push_back(cell);
-            counts[cell] = static_cast<std::uint32_t>(kept.size());
-          }
+      }
     }
   };
-
-  const unsigned threads = std::max(1u, std::min(8u, std::thread::hardware_concurrency()));
-  std::vector<std::thread> pool;
-  for (unsigned i = 1; i < threads; ++i) pool.emplace_back(worker);
-  worker();
-  for (auto& thread : pool) thread.join();
+  pool.parallelFor(runs, fillRuns, 4);
 
   std::size_t total = 0;
   for (const std::uint32_t count : counts) total += count;

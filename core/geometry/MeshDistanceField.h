@@ -3,12 +3,17 @@
 #include <Eigen/Core>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "core/geometry/ClosestPoint.h"
 #include "core/geometry/TriangleMesh.h"
 
 namespace evograsp {
+
+class ByteReader;
+class ByteWriter;
+class ThreadPool;
 
 // Outside the class so its default member initialisers can serve as a default argument.
 struct MeshDistanceFieldOptions {
@@ -38,7 +43,16 @@ class MeshDistanceField {
 
   // Throws InvalidArgument on an empty mesh, bad vertex indices, non-finite vertices,
   // non-positive cell sizes or negative margins.
-  explicit MeshDistanceField(const TriangleMesh& mesh, Options options = {});
+  // The grids are filled on `pool` when given, else on a pool of its own; the result does not
+  // depend on the thread count.
+  explicit MeshDistanceField(const TriangleMesh& mesh, Options options = {},
+                             ThreadPool* pool = nullptr);
+
+  // The field's byte image for the build cache, and back. fromBytes checks every size and index
+  // against the image itself and throws CacheFormatError on a mismatch, so a damaged image
+  // never yields a field that reads out of bounds. writeBytes(fromBytes(image)) == image.
+  void writeBytes(ByteWriter& out) const;
+  static std::unique_ptr<MeshDistanceField> fromBytes(ByteReader& in);
 
   ClosestPointResult closest(const Eigen::Vector3d& p_O) const;
   double distance(const Eigen::Vector3d& p_O) const { return closest(p_O).distance; }
@@ -213,10 +227,15 @@ class MeshDistanceField {
     Aabb bounds() const;
   };
 
+  MeshDistanceField() = default;  // for fromBytes
+  static void writeGrid(const Grid& grid, ByteWriter& out);
+  // `with_planes`: the grid must carry planes when it has cells (fine and middle grids).
+  static Grid readGrid(ByteReader& in, std::size_t triangle_count, bool with_planes);
+
   void buildBvh();
   // `planes` also fills grid.planes for the cells that get a list (inside an inner grid none do;
   // queries there are answered by the inner grid first).
-  void fillGrid(Grid& grid, const Grid* inner, bool refine, bool planes) const;
+  void fillGrid(Grid& grid, const Grid* inner, bool refine, bool planes, ThreadPool& pool) const;
   struct Near {
     int triangle;
     double distance;

@@ -25,6 +25,46 @@ nlohmann::json poseJson(const Eigen::Isometry3d& X) {
   return {{"t_mm", {t.x(), t.y(), t.z()}}, {"q_wxyz", {q.w(), q.x(), q.y(), q.z()}}};
 }
 
+std::vector<double> numbersFromJson(const nlohmann::json& j, const std::string& what) {
+  if (!j.is_array()) throw InvalidArgument(what + " must be an array of numbers");
+  std::vector<double> out;
+  out.reserve(j.size());
+  for (const auto& x : j) {
+    if (!x.is_number() || !std::isfinite(x.get<double>()))
+      throw InvalidArgument(what + " holds a value that is not a finite number");
+    out.push_back(x.get<double>());
+  }
+  return out;
+}
+
+Eigen::Isometry3d poseFromValues(const std::vector<double>& v, const std::string& what) {
+  if (v.size() != 7)
+    throw InvalidArgument(what + " needs 7 values 'tx ty tz qw qx qy qz', got " +
+                          std::to_string(v.size()));
+  for (const double x : v)
+    if (!std::isfinite(x)) throw InvalidArgument(what + " has a non-finite value");
+  const Eigen::Quaterniond q(v[3], v[4], v[5], v[6]);
+  const double norm = q.norm();
+  if (std::abs(norm - 1.0) > 1e-3)
+    throw InvalidArgument(what + ": the quaternion has norm " + std::to_string(norm) +
+                          ", not a unit quaternion");
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = q.normalized().toRotationMatrix();
+  X.translation() = Eigen::Vector3d(v[0], v[1], v[2]);
+  return X;
+}
+
+Eigen::Isometry3d poseFromJson(const nlohmann::json& j) {
+  if (j.is_array()) return poseFromValues(numbersFromJson(j, "pose"), "pose");
+  if (!j.is_object() || !j.contains("t_mm") || !j.contains("q_wxyz"))
+    throw InvalidArgument("pose must be {\"t_mm\": [x, y, z], \"q_wxyz\": [w, x, y, z]}");
+  const auto t = numbersFromJson(j.at("t_mm"), "pose.t_mm");
+  const auto q = numbersFromJson(j.at("q_wxyz"), "pose.q_wxyz");
+  if (t.size() != 3) throw InvalidArgument("pose.t_mm needs 3 numbers");
+  if (q.size() != 4) throw InvalidArgument("pose.q_wxyz needs 4 numbers");
+  return poseFromValues({t[0], t[1], t[2], q[0], q[1], q[2], q[3]}, "pose");
+}
+
 nlohmann::json vectorJson(const Eigen::Ref<const Eigen::VectorXd>& v) {
   return std::vector<double>(v.data(), v.data() + v.size());
 }
@@ -53,6 +93,23 @@ nlohmann::json bestListJson(const std::vector<ScoredState>& best, const SearchSp
       entry["dofs"] = vectorJson(dofs);
     }
     out.push_back(entry);
+  }
+  return out;
+}
+
+std::vector<ScoredState> bestListFromJson(const nlohmann::json& j) {
+  if (!j.is_array()) throw InvalidArgument("best must be an array");
+  std::vector<ScoredState> out;
+  for (std::size_t i = 0; i < j.size(); ++i) {
+    const nlohmann::json& b = j[i];
+    const std::string where = "best[" + std::to_string(i) + "]";
+    if (!b.is_object() || !b.contains("state"))
+      throw InvalidArgument(where + " needs 'energy' and 'state'");
+    ScoredState e;
+    e.energy =
+        numberOr(b.value("energy", nlohmann::json()), std::numeric_limits<double>::infinity());
+    e.state = numbersFromJson(b.at("state"), where + ".state");
+    out.push_back(std::move(e));
   }
   return out;
 }
@@ -137,6 +194,7 @@ void evoJson(const EvoParameters& p, nlohmann::json& j) {
   j["selection_fraction"] = p.selection_fraction;
   j["selection_start"] = p.selection_start;
   j["late_chains"] = p.late_chains;
+  j["legal_target"] = p.legal_target;
   j["k_start"] = p.k_start;
   j["k_end"] = p.k_end;
 }
@@ -195,6 +253,7 @@ PlanRequest planRequestFromJson(const std::string& planner, const nlohmann::json
   e.selection_fraction = j.value("selection_fraction", e.selection_fraction);
   e.selection_start = j.value("selection_start", e.selection_start);
   e.late_chains = j.value("late_chains", e.late_chains);
+  e.legal_target = j.value("legal_target", e.legal_target);
   e.k_start = j.value("k_start", e.k_start);
   e.k_end = j.value("k_end", e.k_end);
   r.energy = j.value("energy", r.energy);

@@ -15,12 +15,23 @@ namespace evograsp {
 
 // {"t_mm": [x, y, z], "q_wxyz": [w, x, y, z]} with w >= 0, so equal poses compare equal.
 nlohmann::json poseJson(const Eigen::Isometry3d& X);
+// The inverse: {"t_mm", "q_wxyz"} (or the 7 numbers "tx ty tz qw qx qy qz" as an array), finite,
+// the quaternion within 1e-3 of unit length (then normalised). Throws InvalidArgument naming
+// the bad part.
+Eigen::Isometry3d poseFromJson(const nlohmann::json& j);
+// A pose from its 7 numbers, checked as above; `what` names them in errors ("--pose").
+Eigen::Isometry3d poseFromValues(const std::vector<double>& v, const std::string& what);
 nlohmann::json vectorJson(const Eigen::Ref<const Eigen::VectorXd>& v);
+// An array of finite numbers; throws InvalidArgument naming `what` otherwise.
+std::vector<double> numbersFromJson(const nlohmann::json& j, const std::string& what);
 
 // Each contact: link name, point, normal (the object's outward normal), mu, model.
 nlohmann::json contactsJson(const std::vector<GraspContact>& contacts, const HandModel& hand);
 // Best first: energy, state, pose and DOFs.
 nlohmann::json bestListJson(const std::vector<ScoredState>& best, const SearchSpace& space);
+// The energies and states back (null energies as +inf); pose and DOFs follow from the state.
+// Throws InvalidArgument naming the bad entry.
+std::vector<ScoredState> bestListFromJson(const nlohmann::json& j);
 // One final grasp: pose and dofs (after closing), contacts, epsilon, volume, force_closure,
 // energy (Q_final).
 nlohmann::json finalGraspJson(const FinalGrasp& grasp, const HandModel& hand);

@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <mutex>
 #include <numeric>
 #include <stdexcept>
+#include <thread>
 
 namespace evograsp {
 namespace {
@@ -41,14 +43,51 @@ TEST(ThreadPool, ExceptionsReachTheCallerAndThePoolStaysUsable) {
 }
 
 TEST(ThreadPool, WorkersDoNotShareAChunk) {
-  // Per-worker accumulators need no synchronisation: each chunk belongs to one worker.
+  // Per-worker scratch needs no synchronisation only if each index runs in exactly one chunk,
+  // each worker index is in range and belongs to one thread, and no two chunks of one worker
+  // overlap in time. Recorded per index and per chunk so that any breach shows.
   ThreadPool pool(4);
-  std::vector<long> per_worker(static_cast<std::size_t>(pool.size()), 0);
-  for (int round = 0; round < 50; ++round)
-    pool.parallelFor(10000, [&](std::size_t b, std::size_t e, int w) {
-      for (std::size_t i = b; i < e; ++i) per_worker[static_cast<std::size_t>(w)] += 1;
-    });
-  EXPECT_EQ(std::accumulate(per_worker.begin(), per_worker.end(), 0L), 500000L);
+  const std::size_t n = 10000;
+  const auto workers = static_cast<std::size_t>(pool.size());
+  std::vector<std::thread::id> thread_of(workers);
+  std::mutex record;
+  for (int round = 0; round < 50; ++round) {
+    std::vector<std::atomic<int>> owner(n);
+    for (auto& o : owner) o = -1;
+    std::vector<std::atomic<bool>> in_use(workers);
+    std::atomic<int> overlaps{0}, out_of_range{0}, bad_thread{0}, chunks{0};
+    pool.parallelFor(
+        n,
+        [&](std::size_t b, std::size_t e, int w) {
+          ++chunks;
+          if (w < 0 || static_cast<std::size_t>(w) >= workers) {
+            ++out_of_range;
+            return;
+          }
+          const auto wi = static_cast<std::size_t>(w);
+          if (in_use[wi].exchange(true)) ++overlaps;
+          {
+            std::lock_guard<std::mutex> lock(record);
+            if (thread_of[wi] == std::thread::id()) thread_of[wi] = std::this_thread::get_id();
+            if (thread_of[wi] != std::this_thread::get_id()) ++bad_thread;
+          }
+          for (std::size_t i = b; i < e; ++i) {
+            int unowned = -1;
+            // A second chunk claiming the index leaves the first owner in place and shows.
+            if (!owner[i].compare_exchange_strong(unowned, w)) owner[i] = -2;
+          }
+          std::this_thread::yield();  // widen the window in which sharing would show
+          in_use[wi] = false;
+        },
+        64);
+    ASSERT_EQ(out_of_range, 0) << "round " << round;
+    ASSERT_EQ(overlaps, 0) << "round " << round;
+    ASSERT_EQ(bad_thread, 0) << "round " << round;
+    ASSERT_EQ(chunks, static_cast<int>((n + 63) / 64)) << "round " << round;
+    for (std::size_t i = 0; i < n; ++i) ASSERT_GE(owner[i], 0) << "index " << i;
+  }
+  // The calling thread is worker 0.
+  EXPECT_EQ(thread_of[0], std::this_thread::get_id());
 }
 
 TEST(ThreadPool, ChunksHoldAtMostMaxChunkItems) {

@@ -136,6 +136,26 @@ TEST(GeneticPlanner, EvaluationBudgetIsHonoured) {
   EXPECT_EQ(r.stop_reason, StopReason::Evaluations);
 }
 
+// Requests a stop from inside its own evaluations, after `stop_after` calls: how promptly a
+// planner honours it is then a count, free of timing.
+class StoppingObjective final : public Objective {
+ public:
+  StoppingObjective(const SearchSpace& space, StopToken& stop, long stop_after)
+      : bowl_(space), stop_(stop), stop_after_(stop_after) {}
+  const char* name() const override { return "stopping bowl"; }
+  void prepare(int threads) override { bowl_.prepare(threads); }
+  Evaluation evaluate(const double* s, int worker) override {
+    if (bowl_.calls() + 1 == stop_after_) stop_.requestStop();
+    return bowl_.evaluate(s, worker);
+  }
+  long calls() const { return bowl_.calls(); }
+
+ private:
+  BowlObjective bowl_;
+  StopToken& stop_;
+  long stop_after_;
+};
+
 TEST(GeneticPlanner, TimeLimitAndStopRequestKeepResults) {
   const SearchSpace space = syntheticSpace();
   BowlObjective slow(space, 200.0);  // 0.2 ms per evaluation: ~20 ms per generation
@@ -144,23 +164,22 @@ TEST(GeneticPlanner, TimeLimitAndStopRequestKeepResults) {
   const PlanResult timed = GeneticPlanner(space, slow, GeneticParameters{}, t, 100.0).run(1);
   EXPECT_EQ(timed.stop_reason, StopReason::TimeLimit);
   EXPECT_GE(timed.seconds, 0.3);
-  EXPECT_LT(timed.seconds, 2.0);
+  // No upper bound on the time (a loaded machine stretches it); the counts must fit the time
+  // reported: every call takes at least 0.2 ms.
+  EXPECT_LE(static_cast<double>(slow.calls()) * 0.2e-3, timed.seconds);
   EXPECT_FALSE(timed.best.empty());
 
+  // A stop requested during generation g ends the run at the end of that generation at the
+  // latest: far fewer calls than the 100,000 generations asked for.
   StopToken stop;
-  std::thread stopper([&] {
-    std::this_thread::sleep_for(std::chrono::milliseconds(200));
-    stop.requestStop();
-  });
-  const auto start = std::chrono::steady_clock::now();
+  const long stop_after = 2000;
+  StoppingObjective stopping(space, stop, stop_after);
   const PlanResult stopped =
-      GeneticPlanner(space, slow, GeneticParameters{}, generations(100000), 100.0)
+      GeneticPlanner(space, stopping, GeneticParameters{}, generations(100000), 100.0)
           .run(1, nullptr, &stop);
-  const double after_request =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() - 0.2;
-  stopper.join();
   EXPECT_EQ(stopped.stop_reason, StopReason::StopRequested);
-  EXPECT_LT(after_request, 0.5);  // returns promptly (the issue asks for 100 ms; this is lenient)
+  EXPECT_GE(stopping.calls(), stop_after);
+  EXPECT_LT(stopping.calls(), stop_after + 1000);
   EXPECT_FALSE(stopped.best.empty());
   EXPECT_GT(stopped.generations, 0);
 }

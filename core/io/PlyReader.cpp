@@ -255,11 +255,15 @@ class PlyParser {
   }
 
   void readList(const Property& property, const Where& where, bool corners) {
+    const long long n = readInteger(property.count_type, where, 0, kMaxCount, "list length");
+    // Checked against the bytes left before the values are read or stored: text needs a digit
+    // and a separator per value.
     const std::size_t item_bytes = format_ == Format::Ascii ? 2 : scalarSize(property.type);
-    const long long most =
-        static_cast<long long>(bytes_.size() - at_) / static_cast<long long>(item_bytes) + 1;
-    const long long n =
-        readInteger(property.count_type, where, 0, std::min(most, kMaxCount), "list length");
+    const std::size_t left = bytes_.size() - at_;
+    if (static_cast<unsigned long long>(n) * item_bytes > left + (format_ == Format::Ascii))
+      failData(where, "the file ends here: a list of " + std::to_string(n) + " values needs " +
+                          std::to_string(n * static_cast<long long>(item_bytes)) + " bytes, " +
+                          std::to_string(left) + " remain");
     if (corners) face_sizes_.push_back(static_cast<int>(n));
     const long long vertices = elements_[*vertex_].count;
     for (long long i = 0; i < n; ++i) {

@@ -5,6 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake ninja-build pkg-config clang-format
+  clang libclang-rt-14-dev
   qtbase5-dev libqt5opengl5-dev libqt5charts5-dev libqt5svg5-dev
   libcoin-dev libsoqt520-dev
   libeigen3-dev libqhull-dev libassimp-dev libfcl-dev libosmesa6-dev

@@ -146,7 +146,7 @@ PlanResult AnnealingPlanner::run(std::uint64_t seed, PlanObserver* observer,
         [&] { return stop && stop->stopRequested(); }, current.data(), current_energy, repeats);
     result.illegal_repeats += repeats + 1;
     if (o == DrawOutcome::Impossible)
-      throw InvalidArgument("SA: the start state collides and none of " +
+      throw InvalidArgument("SA: no legal state: the start state collides and none of " +
                             std::to_string(P.max_consecutive_failures) +
                             " uniformly random states is legal; the hand may always collide "
                             "(with itself or the object) in this search space");

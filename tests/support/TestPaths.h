@@ -22,18 +22,22 @@ struct CommandResult {
 };
 CommandResult runCommand(const std::string& command);
 
+// Why a GraspIt! cross-check is skipped: the full explanation the first time in a process,
+// then a short reference to it, so a run without ../shared says it once.
+std::string missingSharedReason(const std::string& what);
+
 }  // namespace evograsp::test
 
-// Skips the current test with a clear reason when GraspIt!'s shared models are missing.
-#define EVOGRASP_REQUIRE_SHARED_MODELS()                                                   \
-  do {                                                                                     \
-    if (::evograsp::test::sharedModelsDir().empty())                                       \
-      GTEST_SKIP() << "GraspIt! models not found beside the checkout (../shared/graspit-models); " \
-                      "skipping the cross-check";                                          \
+// Skip the current test, a GraspIt! cross-check, when GraspIt!'s shared files are missing.
+#define EVOGRASP_REQUIRE_SHARED_MODELS()                                                 \
+  do {                                                                                   \
+    if (::evograsp::test::sharedModelsDir().empty())                                     \
+      GTEST_SKIP() << ::evograsp::test::missingSharedReason("../shared/graspit-models"); \
   } while (0)
 
-#define EVOGRASP_REQUIRE_GRASPIT_RESULTS()                                                 \
-  do {                                                                                     \
-    if (::evograsp::test::graspitResultsDir().empty())                                     \
-      GTEST_SKIP() << "GraspIt! reference results not found (../shared/reference/graspit-results)"; \
+#define EVOGRASP_REQUIRE_GRASPIT_RESULTS()                   \
+  do {                                                       \
+    if (::evograsp::test::graspitResultsDir().empty())       \
+      GTEST_SKIP() << ::evograsp::test::missingSharedReason( \
+          "../shared/reference/graspit-results");            \
   } while (0)

@@ -16,7 +16,12 @@ namespace {
 using test::cliPath;
 using test::runCommand;
 
+// The built-in pair: every test that is not a GraspIt! cross-check uses it.
 std::string barrettGlass() {
+  return " --hand barrett --object glass";
+}
+
+std::string graspitBarrettGlass() {
   const auto m = test::sharedModelsDir();
   return " --hand " + (m / "robots/Barrett/Barrett.xml").string() + " --object " +
          (m / "objects/glass.xml").string();
@@ -28,7 +33,7 @@ const char* kPose =
 
 TEST(CliEnergy, ReproducesGraspItsEnergyForItsBestState) {
   EVOGRASP_REQUIRE_SHARED_MODELS();
-  const auto r = runCommand(cliPath().string() + " energy" + barrettGlass() + kPose);
+  const auto r = runCommand(cliPath().string() + " energy" + graspitBarrettGlass() + kPose);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_TRUE(j["legal"].get<bool>());
@@ -38,15 +43,14 @@ TEST(CliEnergy, ReproducesGraspItsEnergyForItsBestState) {
   // The state it reports maps back to the same placement and energy.
   std::string state;
   for (const auto& v : j["state"]) state += std::to_string(v.get<double>()) + " ";
-  const auto again =
-      runCommand(cliPath().string() + " energy" + barrettGlass() + " --state '" + state + "'");
+  const auto again = runCommand(cliPath().string() + " energy" + graspitBarrettGlass() +
+                                " --state '" + state + "'");
   ASSERT_EQ(again.exit_code, 0) << again.err;
   const auto k = nlohmann::json::parse(again.out);
   EXPECT_NEAR(k["pose"]["t_mm"][0].get<double>(), 40.81822471, 1e-3);
 }
 
 TEST(CliEnergy, HandThroughTheGlassListsCollidingLinks) {
-  EVOGRASP_REQUIRE_SHARED_MODELS();
   const auto r = runCommand(cliPath().string() + " energy" + barrettGlass() +
                             " --pose '0 0 0 1 0 0 0' --dofs '0 0 0 0'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -57,7 +61,6 @@ TEST(CliEnergy, HandThroughTheGlassListsCollidingLinks) {
 }
 
 TEST(CliEnergy, BadInputIsRefusedWithAReason) {
-  EVOGRASP_REQUIRE_SHARED_MODELS();
   struct Case {
     std::string args, says;
   } cases[] = {
@@ -82,7 +85,6 @@ TEST(CliEnergy, BadInputIsRefusedWithAReason) {
 }
 
 TEST(CliPlan, SmallRunsReportTheContractFields) {
-  EVOGRASP_REQUIRE_SHARED_MODELS();
   test::TempDir dir;
   for (const std::string planner : {"ga", "sa", "random"}) {
     const auto out = dir.path() / (planner + ".json");
@@ -123,7 +125,6 @@ TEST(CliPlan, SmallRunsReportTheContractFields) {
 }
 
 TEST(CliPlan, ThreadCountDoesNotChangeTheResult) {
-  EVOGRASP_REQUIRE_SHARED_MODELS();
   std::string best[3];
   for (int t : {1, 2}) {
     const auto r =
@@ -136,7 +137,6 @@ TEST(CliPlan, ThreadCountDoesNotChangeTheResult) {
 }
 
 TEST(CliPlan, ImpossibleParametersAreRefused) {
-  EVOGRASP_REQUIRE_SHARED_MODELS();
   const char* bad[] = {" --planner ga --pc 1.5",
                        " --planner ga --pm -0.1",
                        " --planner ga --population 7",

@@ -29,8 +29,8 @@ GraspProblemOptions splitAtOnce(GraspProblemOptions options = {}) {
 }
 
 std::unique_ptr<GraspProblem> barrettGlass(GraspProblemOptions options = splitAtOnce()) {
-  const auto models = test::sharedModelsDir();
-  return std::make_unique<GraspProblem>(io::loadHand(models / "robots/Barrett/Barrett.xml"),
+  const auto models = test::resourceDir();
+  return std::make_unique<GraspProblem>(io::loadHand(models / "hands/barrett/barrett.xml"),
                                         io::loadObject(models / "objects/glass.xml"), options);
 }
 
@@ -220,9 +220,10 @@ void report(const Soundness& s) {
 }
 
 TEST(SelfCollisionCells, ClearPairsNeverCollideAnywhereInTheirCellBarrett) {
-  EVOGRASP_REQUIRE_SHARED_MODELS();
   const auto problem = barrettGlass();
-  const Soundness s = checkSoundness(*problem, 300, 16, 1);
+  // The built-in Barrett's links are ~30 times finer meshed than GraspIt!'s, which makes each
+  // exact check dearer: 80 queries keep the test near a minute.
+  const Soundness s = checkSoundness(*problem, 80, 16, 1);
   report(s);
   // The check proves little unless many pairs are marked clear, some of them close.
   EXPECT_GT(s.clear_pairs, 20 * s.samples);
@@ -231,17 +232,15 @@ TEST(SelfCollisionCells, ClearPairsNeverCollideAnywhereInTheirCellBarrett) {
 }
 
 TEST(SelfCollisionCells, ClearPairsNeverCollideAnywhereInTheirCellThreeAmplitudes) {
-  EVOGRASP_REQUIRE_SHARED_MODELS();
-  const HandModel hand = io::loadHand(test::sharedModelsDir() / "robots/Barrett/Barrett.xml");
+  const HandModel hand = io::loadHand(test::resourceDir() / "hands/barrett/barrett.xml");
   const auto problem = barrettGlass(splitAtOnce(threeAmplitudeBarrett(hand)));
   ASSERT_EQ(problem->space().amplitudeCount(), 3);
-  const Soundness s = checkSoundness(*problem, 120, 16, 2);
+  const Soundness s = checkSoundness(*problem, 40, 16, 2);
   report(s);
   EXPECT_GT(s.clear_pairs, 15 * s.samples);
 }
 
 TEST(SelfCollisionCells, NothingIsClearOutsideTheBoxOrForNaN) {
-  EVOGRASP_REQUIRE_SHARED_MODELS();
   const auto problem = barrettGlass();
   const SelfCollisionCells& cells = *problem->selfCollisionCells();
   SelfCollisionCellsScratch scratch(problem->hand());
@@ -253,12 +252,11 @@ TEST(SelfCollisionCells, NothingIsClearOutsideTheBoxOrForNaN) {
 }
 
 TEST(SelfCollisionCells, OnlyForFewAmplitudes) {
-  EVOGRASP_REQUIRE_SHARED_MODELS();
-  const auto models = test::sharedModelsDir();
-  const GraspProblem human(io::loadHand(models / "robots/HumanHand/HumanHand20DOF.xml"),
+  const auto models = test::resourceDir();
+  const GraspProblem human(io::loadHand(models / "hands/human/human.xml"),
                            io::loadObject(models / "objects/glass.xml"));
   EXPECT_EQ(human.selfCollisionCells(), nullptr);  // six amplitudes
-  const HandModel barrett = io::loadHand(models / "robots/Barrett/Barrett.xml");
+  const HandModel barrett = io::loadHand(models / "hands/barrett/barrett.xml");
   GraspProblemOptions three = threeAmplitudeBarrett(barrett);
   three.self_cells_max_amplitudes = 2;  // the default
   EXPECT_EQ(barrettGlass(three)->selfCollisionCells(), nullptr);
@@ -270,7 +268,6 @@ TEST(SelfCollisionCells, OnlyForFewAmplitudes) {
 }
 
 TEST(SelfCollisionCells, UsesBoundedMemoryAndStopsSplittingWhenFull) {
-  EVOGRASP_REQUIRE_SHARED_MODELS();
   GraspProblemOptions options = splitAtOnce();
   options.self_cells.max_cells = 101;
   const auto problem = barrettGlass(options);
@@ -288,7 +285,6 @@ TEST(SelfCollisionCells, UsesBoundedMemoryAndStopsSplittingWhenFull) {
 }
 
 TEST(SelfCollisionCells, ACellSplitsOnlyAfterEnoughLookups) {
-  EVOGRASP_REQUIRE_SHARED_MODELS();
   GraspProblemOptions options;
   options.self_cells.eager_depth = 0;
   options.self_cells.visits_before_split = 5;
@@ -312,7 +308,6 @@ TEST(SelfCollisionCells, ACellSplitsOnlyAfterEnoughLookups) {
 }
 
 TEST(SelfCollisionCells, ShallowCellsSplitOnFirstUse) {
-  EVOGRASP_REQUIRE_SHARED_MODELS();
   GraspProblemOptions options;
   options.self_cells.eager_depth = 3;
   options.self_cells.visits_before_split = 1000;

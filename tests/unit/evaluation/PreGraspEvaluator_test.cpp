@@ -21,8 +21,8 @@ namespace {
 // Shared problems: building one takes a moment, and every test only reads it.
 const GraspProblem& barrettGlass() {
   static const GraspProblem problem = [] {
-    const auto models = test::sharedModelsDir();
-    return GraspProblem(io::loadHand(models / "robots/Barrett/Barrett.xml"),
+    const auto models = test::resourceDir();
+    return GraspProblem(io::loadHand(models / "hands/barrett/barrett.xml"),
                         io::loadObject(models / "objects/glass.xml"));
   }();
   return problem;
@@ -30,8 +30,8 @@ const GraspProblem& barrettGlass() {
 
 const GraspProblem& humanMug() {
   static const GraspProblem problem = [] {
-    const auto models = test::sharedModelsDir();
-    return GraspProblem(io::loadHand(models / "robots/HumanHand/HumanHand20DOF.xml"),
+    const auto models = test::resourceDir();
+    return GraspProblem(io::loadHand(models / "hands/human/human.xml"),
                         io::loadObject(models / "objects/mug.xml"));
   }();
   return problem;
@@ -83,17 +83,14 @@ void crossCheck(const GraspProblem& p, std::size_t base, std::size_t copies) {
 }
 
 TEST(PreGraspEvaluator, FastPathAgreesWithExactChecksNearTheObjectBarrett) {
-  EVOGRASP_REQUIRE_SHARED_MODELS();
   crossCheck(barrettGlass(), 1000, 5);
 }
 
 TEST(PreGraspEvaluator, FastPathAgreesWithExactChecksNearTheObjectHuman) {
-  EVOGRASP_REQUIRE_SHARED_MODELS();
   crossCheck(humanMug(), 1000, 5);
 }
 
 TEST(PreGraspEvaluator, FarAwayHandIsLegalWithLargeEnergy) {
-  EVOGRASP_REQUIRE_SHARED_MODELS();
   const GraspProblem& p = barrettGlass();
   EvaluationScratch scratch(p);
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
@@ -105,7 +102,6 @@ TEST(PreGraspEvaluator, FarAwayHandIsLegalWithLargeEnergy) {
 }
 
 TEST(PreGraspEvaluator, HandThroughTheObjectIsIllegal) {
-  EVOGRASP_REQUIRE_SHARED_MODELS();
   const GraspProblem& p = barrettGlass();
   EvaluationScratch scratch(p);
   // The palm centred on the glass wall: its mesh must cross the surface.
@@ -120,7 +116,6 @@ TEST(PreGraspEvaluator, HandThroughTheObjectIsIllegal) {
 }
 
 TEST(PreGraspEvaluator, FingersClosedIntoEachOtherCollide) {
-  EVOGRASP_REQUIRE_SHARED_MODELS();
   const GraspProblem& p = barrettGlass();
   EvaluationScratch scratch(p);
   Eigen::Isometry3d far = Eigen::Isometry3d::Identity();
@@ -168,17 +163,14 @@ void crossCheckSelfPairs(const GraspProblem& p, std::size_t count) {
 }
 
 TEST(PreGraspEvaluator, SelfCollisionFastPathAgreesWithTreeWalkBarrett) {
-  EVOGRASP_REQUIRE_SHARED_MODELS();
   crossCheckSelfPairs(barrettGlass(), 2000);
 }
 
 TEST(PreGraspEvaluator, SelfCollisionFastPathAgreesWithTreeWalkHuman) {
-  EVOGRASP_REQUIRE_SHARED_MODELS();
   crossCheckSelfPairs(humanMug(), 1000);
 }
 
 TEST(PreGraspEvaluator, BatchIsBitIdenticalToSerial) {
-  EVOGRASP_REQUIRE_SHARED_MODELS();
   const GraspProblem& p = humanMug();
   const std::vector<double> states = sampleUniformStates(p.space(), 3000, 5);
   const auto n = static_cast<std::size_t>(p.space().size());
@@ -200,7 +192,6 @@ TEST(PreGraspEvaluator, BatchIsBitIdenticalToSerial) {
 }
 
 TEST(PreGraspEvaluator, HandBuiltConfigurationMatchesDirectComputation) {
-  EVOGRASP_REQUIRE_SHARED_MODELS();
   const GraspProblem& p = barrettGlass();
   EvaluationScratch scratch(p);
   // Palm 60 mm above the glass axis, approach direction (+z of the palm) pointing down at it.

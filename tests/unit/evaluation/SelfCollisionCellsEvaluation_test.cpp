@@ -21,13 +21,13 @@ namespace {
 // max_cells 0 keeps the default; visits_before_split < 0 too.
 std::unique_ptr<GraspProblem> barrettGlass(bool cells, std::size_t max_cells = 0,
                                            int visits_before_split = -1) {
-  const auto models = test::sharedModelsDir();
+  const auto models = test::resourceDir();
   GraspProblemOptions options;
   if (!cells) options.self_cells_max_amplitudes = 0;
   if (max_cells > 0) options.self_cells.max_cells = max_cells;
   if (visits_before_split >= 0) options.self_cells.visits_before_split = visits_before_split;
   auto problem =
-      std::make_unique<GraspProblem>(io::loadHand(models / "robots/Barrett/Barrett.xml"),
+      std::make_unique<GraspProblem>(io::loadHand(models / "hands/barrett/barrett.xml"),
                                      io::loadObject(models / "objects/glass.xml"), options);
   EXPECT_EQ(problem->selfCollisionCells() != nullptr, cells);
   return problem;
@@ -58,7 +58,6 @@ void expectIdentical(const std::vector<Evaluation>& a, const std::vector<Evaluat
 }
 
 TEST(SelfCollisionCellsEvaluation, SameResultsWithAndWithoutCells) {
-  EVOGRASP_REQUIRE_SHARED_MODELS();
   const auto without = barrettGlass(false);
   const std::vector<double> uniform = sampleUniformStates(without->space(), 10000, 31);
   const std::vector<Evaluation> reference = evaluateAll(*without, uniform);
@@ -78,7 +77,6 @@ TEST(SelfCollisionCellsEvaluation, SameResultsWithAndWithoutCells) {
 }
 
 TEST(SelfCollisionCellsEvaluation, SameResultsFromOneAndTwoThreads) {
-  EVOGRASP_REQUIRE_SHARED_MODELS();
   const auto reference_problem = barrettGlass(false);
   const std::vector<double> states = sampleUniformStates(reference_problem->space(), 20000, 33);
   const std::vector<Evaluation> reference = evaluateAll(*reference_problem, states);
@@ -106,7 +104,6 @@ TEST(SelfCollisionCellsEvaluation, SameResultsFromOneAndTwoThreads) {
 }
 
 TEST(SelfCollisionCellsEvaluation, EvaluatePoseTestsEverySelfPair) {
-  EVOGRASP_REQUIRE_SHARED_MODELS();
   // Random DOFs, mostly off the eigengrasp plane (each finger on its own): evaluatePose has no
   // amplitudes, so it must not borrow a cell's proofs (say, from the DOFs' projection).
   const auto with = barrettGlass(true);

@@ -27,7 +27,27 @@ TEST(EigenGraspBasis, AmplitudesRoundTripThroughDofs) {
   }
 }
 
-TEST(EigenGraspBasis, BarrettMapping) {
+TEST(EigenGraspBasis, BuiltInBarrettMapping) {
+  const HandModel hand = io::loadHand(test::resourceDir() / "hands/barrett/barrett.xml");
+  ASSERT_EQ(hand.eigengrasps.count(), 2);
+  Eigen::VectorXd dofs(4);
+  hand.eigengrasps.amplitudesToDofsUnclamped(Eigen::Vector2d(0.5, 1.0), dofs);
+  // resources/hands/barrett/eigen: spread = 1.047198 + a0, each finger = 0.8 + a1/√3 (the
+  // file's 0.57735, normalised to a unit vector on loading).
+  EXPECT_NEAR(dofs[0], 1.547198, 1e-12);
+  for (int f = 1; f < 4; ++f) EXPECT_NEAR(dofs[f], 0.8 + 1.0 / std::sqrt(3.0), 1e-9);
+  hand.eigengrasps.amplitudesToDofsUnclamped(Eigen::Vector2d(-4, -4), dofs);
+  hand.clampDofs(dofs);
+  EXPECT_DOUBLE_EQ(dofs[0], hand.dofs[0].min);
+  EXPECT_DOUBLE_EQ(dofs[1], hand.dofs[1].min);
+  // The inverse on DOFs the eigengrasps can reach.
+  const Eigen::Vector2d a(0.1, -0.3);
+  hand.eigengrasps.amplitudesToDofsUnclamped(a, dofs);
+  EXPECT_TRUE(hand.eigengrasps.dofsToAmplitudes(dofs).isApprox(a, 1e-9));
+}
+
+// GraspIt!'s own eigengrasp file (graspit-notes §3.3): a cross-check of the numbers there.
+TEST(EigenGraspBasis, GraspItBarrettMapping) {
   EVOGRASP_REQUIRE_SHARED_MODELS();
   const HandModel hand = io::loadHand(test::sharedModelsDir() / "robots/Barrett/Barrett.xml");
   Eigen::VectorXd dofs(4);

@@ -4,7 +4,6 @@
 
 #include "core/Errors.h"
 #include "core/planners/PlanJson.h"
-#include "core/planners/PlanResultJson.h"
 
 namespace evograsp::ui {
 
@@ -16,14 +15,7 @@ nlohmann::json sessionJson(const Session& s, const SearchSpace& space) {
                         {"planner", plannerName(s.settings.planner)},
                         {"parameters", parametersJson(s.settings, space)},
                         {"seed", s.settings.seed}};
-  if (!s.result) return out;
-  const PlanResult& r = *s.result;
-  writePlanCounters(r, out);
-  out["best_energy"] = r.best.empty() || !std::isfinite(r.best.front().energy)
-                           ? nlohmann::json()
-                           : nlohmann::json(r.best.front().energy);
-  out["best"] = bestListJson(r.best, space);
-  out["curves"] = curvesJson(r.curves);
+  if (s.result) writePlanResults(*s.result, space, out);
   return out;
 }
 
@@ -40,17 +32,13 @@ Session sessionFromJson(const nlohmann::json& j) {
     s.settings = settingsFromJson(j.value("planner", std::string("ga")),
                                   j.value("parameters", nlohmann::json::object()), seed);
     if (j.contains("best")) {
-      PlanResult r;
-      r.planner = j.value("planner", std::string("ga"));
-      r.seed = seed;
-      readPlanCounters(j, r);
       try {
-        r.best = bestListFromJson(j.at("best"));
-        if (j.contains("curves")) r.curves = curvesFromJson(j.at("curves"));
+        s.result = planResultsFromJson(j);
       } catch (const InvalidArgument& e) {
         throw Error(std::string("session: ") + e.what());
       }
-      s.result = std::move(r);
+      s.result->planner = j.value("planner", std::string("ga"));
+      s.result->seed = seed;
     }
   } catch (const nlohmann::json::exception& e) {
     throw Error(std::string("session: ") + e.what());

@@ -271,6 +271,27 @@ PlanRequest planRequestFromJson(const std::string& planner, const nlohmann::json
   return r;
 }
 
+void writePlanResults(const PlanResult& result, const SearchSpace& space, nlohmann::json& out,
+                      std::size_t max_curve_points) {
+  writePlanCounters(result, out);
+  out["best_energy"] =
+      result.best.empty() ? nlohmann::json(nullptr) : number(result.best.front().energy);
+  out["best"] = bestListJson(result.best, space);
+  out["curves"] = curvesJson(result.curves, max_curve_points);
+}
+
+PlanResult planResultsFromJson(const nlohmann::json& j) {
+  PlanResult r;
+  try {
+    readPlanCounters(j, r);
+  } catch (const nlohmann::json::exception& e) {
+    throw InvalidArgument(std::string("a counter is not a number: ") + e.what());
+  }
+  if (j.contains("best")) r.best = bestListFromJson(j.at("best"));
+  if (j.contains("curves")) r.curves = curvesFromJson(j.at("curves"));
+  return r;
+}
+
 nlohmann::json planResultJson(const PlanResult& result, const PlanRequest& request,
                               const GraspProblem& problem, const SearchSpace& space) {
   nlohmann::json out = {{"planner", result.planner},
@@ -278,13 +299,9 @@ nlohmann::json planResultJson(const PlanResult& result, const PlanRequest& reque
                         {"object", problem.object().name},
                         {"parameters", planParametersJson(request, space)},
                         {"seed", result.seed},
-                        {"best_energy", result.best.empty() ? nlohmann::json(nullptr)
-                                                            : number(result.best.front().energy)},
-                        {"best", bestListJson(result.best, space)},
-                        {"curves", curvesJson(result.curves, 2000)},
                         {"final_grasps", finalGraspsJson(result.final_grasps, problem.hand())},
                         {"final_seconds", result.final_seconds}};
-  writePlanCounters(result, out);
+  writePlanResults(result, space, out, 2000);
   return out;
 }
 

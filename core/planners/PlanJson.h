@@ -51,6 +51,15 @@ nlohmann::json planParametersJson(const PlanRequest& request, const SearchSpace&
 PlanRequest planRequestFromJson(const std::string& planner, const nlohmann::json& parameters,
                                 std::uint64_t seed);
 
+// A finished plan's results under the plan document's names: the counters, best_energy, best and
+// curves (at most max_curve_points, 0: all). planResultJson and the GUI's saved sessions both
+// write them through this.
+void writePlanResults(const PlanResult& result, const SearchSpace& space, nlohmann::json& out,
+                      std::size_t max_curve_points = 0);
+// The inverse: counters (absent ones 0), best and curves (when present). Planner and seed are the
+// caller's (a session knows its defaults). Throws InvalidArgument naming a bad field.
+PlanResult planResultsFromJson(const nlohmann::json& j);
+
 // `evograsp-cli plan`'s document for a finished plan.
 nlohmann::json planResultJson(const PlanResult& result, const PlanRequest& request,
                               const GraspProblem& problem, const SearchSpace& space);

@@ -29,7 +29,7 @@ BodyDescription loadBody(const std::filesystem::path& file, const FrictionTable&
     if (*mass <= 0) doc.fail(doc.child(root, "mass"), "mass must be positive");
     body.mass_g = *mass;
   }
-  if (const auto* cog = root.FirstChildElement("cog")) body.cog = doc.vector3(*cog);
+  if (const auto* cog = root.FirstChildElement("cog")) body.cog = doc.position(*cog);
 
   const tinyxml2::XMLElement& geometry = doc.child(root, "geometryFile");
   const std::string type = geometry.Attribute("type") ? geometry.Attribute("type") : "Inventor";

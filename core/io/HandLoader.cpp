@@ -43,7 +43,7 @@ class HandReader {
     computeDofRanges(root);
 
     if (const auto* approach = root.FirstChildElement("approachDirection")) {
-      const Eigen::Vector3d reference = doc_.vector3(doc_.child(*approach, "referenceLocation"));
+      const Eigen::Vector3d reference = doc_.position(doc_.child(*approach, "referenceLocation"));
       const Eigen::Vector3d direction = doc_.vector3(doc_.child(*approach, "direction"));
       if (direction.norm() < 1e-9) doc_.fail(*approach, "zero approach direction");
       hand_.X_HA = approachFrame(reference, direction);
@@ -187,15 +187,20 @@ class HandReader {
     j.ratio = x.ratio;
     j.offset = revolute ? x.offset * kDegToRad : x.offset;
     if (revolute)
-      j.d = doc_.childNumber(e, "d");
+      j.d = doc_.childLength(e, "d");
     else
       j.theta = doc_.childNumber(e, "theta") * kDegToRad;
-    j.a = doc_.childNumber(e, "a");
+    j.a = doc_.childLength(e, "a");
     j.alpha = doc_.childNumber(e, "alpha") * kDegToRad;
     const double unit = revolute ? kDegToRad : 1.0;  // prismatic limits are mm, unconverted
     j.min = doc_.childNumber(e, "minValue") * unit;
     j.max = doc_.childNumber(e, "maxValue") * unit;
     if (!(j.min <= j.max)) doc_.fail(e, "minValue is greater than maxValue");
+    if (!revolute) {
+      doc_.checkLength(variable, j.offset);
+      doc_.checkLength(doc_.child(e, "minValue"), j.min);
+      doc_.checkLength(doc_.child(e, "maxValue"), j.max);
+    }
     hand_.dofs[static_cast<std::size_t>(j.dof)].joints.push_back(hand_.jointCount());
     return j;
   }

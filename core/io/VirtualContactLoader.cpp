@@ -25,7 +25,7 @@ std::vector<VirtualContact> loadVirtualContacts(const std::filesystem::path& fil
     if (c.link < 0)
       doc.fail(*e, "finger " + std::to_string(finger) + ", link " + std::to_string(link) +
                        " is not a link of the hand");
-    c.p_L = doc.vector3(doc.child(*e, "location"));
+    c.p_L = doc.position(doc.child(*e, "location"));
     const Eigen::Vector3d n = doc.vector3(doc.child(*e, "normal"));
     if (n.norm() < 1e-9) doc.fail(doc.child(*e, "normal"), "zero normal");
     c.n_L = n.normalized();

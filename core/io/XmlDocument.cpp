@@ -123,6 +123,24 @@ Eigen::Vector3d XmlDocument::vector3(const tinyxml2::XMLElement& element) const 
   return {v[0], v[1], v[2]};
 }
 
+void XmlDocument::checkLength(const tinyxml2::XMLElement& element, double mm) const {
+  if (!(std::abs(mm) <= kMaxLengthMm))
+    fail(element, "length " + std::to_string(mm) + " mm is beyond the " +
+                      std::to_string(kMaxLengthMm) + " mm a hand or object may span");
+}
+
+double XmlDocument::childLength(const tinyxml2::XMLElement& parent, const char* name) const {
+  const double mm = childNumber(parent, name);
+  checkLength(child(parent, name), mm);
+  return mm;
+}
+
+Eigen::Vector3d XmlDocument::position(const tinyxml2::XMLElement& element) const {
+  const Eigen::Vector3d p = vector3(element);
+  for (int k = 0; k < 3; ++k) checkLength(element, p[k]);
+  return p;
+}
+
 double XmlDocument::attributeNumber(const tinyxml2::XMLElement& element, const char* name) const {
   const char* value = element.Attribute(name);
   if (!value) fail(element, std::string("missing attribute '") + name + "'");
@@ -159,7 +177,7 @@ Eigen::Isometry3d XmlDocument::transform(const tinyxml2::XMLElement& element) co
     const std::string kind = e->Name();
     Eigen::Isometry3d step = Eigen::Isometry3d::Identity();
     if (kind == "translation") {
-      step.translation() = vector3(*e);
+      step.translation() = position(*e);
     } else if (kind == "rotation") {
       std::istringstream in(text(*e));
       std::string angle_text, axis;
@@ -198,6 +216,7 @@ Eigen::Isometry3d XmlDocument::transform(const tinyxml2::XMLElement& element) co
       Eigen::Quaterniond q(v[0], v[1], v[2], v[3]);
       if (q.norm() < 1e-9) fail(*e, "zero quaternion");
       step.linear() = q.normalized().toRotationMatrix();
+      for (int k = 4; k < 7; ++k) checkLength(*e, v[static_cast<std::size_t>(k)]);
       step.translation() = Eigen::Vector3d(v[4], v[5], v[6]);
     } else {
       fail(*e, "unknown transform element <" + kind +

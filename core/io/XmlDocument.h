@@ -38,6 +38,12 @@ class XmlDocument {
                                             const char* name) const;
   std::vector<double> numbers(const tinyxml2::XMLElement& element, std::size_t expected) const;
   Eigen::Vector3d vector3(const tinyxml2::XMLElement& element) const;
+  // Lengths and positions in mm must lie within ±kMaxLengthMm (1 km): later stages size grids
+  // and integer keys from them, and nothing graspable is larger.
+  static constexpr double kMaxLengthMm = 1e6;
+  double childLength(const tinyxml2::XMLElement& parent, const char* name) const;
+  Eigen::Vector3d position(const tinyxml2::XMLElement& element) const;
+  void checkLength(const tinyxml2::XMLElement& element, double mm) const;
   double attributeNumber(const tinyxml2::XMLElement& element, const char* name) const;
   // Counts and indices: the value must be a whole number from lo to hi. Checked before any
   // conversion, so 1e300, 2^31 or 0.5 are refused with the value named, not cast.

@@ -133,6 +133,33 @@ TEST_P(HugeCount, DisableCollisionIndexIsRefused) {
 INSTANTIATE_TEST_SUITE_P(FloatToIntCasts, HugeCount,
                          ::testing::Values("1e300", "2147483648", "4294967296", "0.5", "-7"));
 
+struct HugeLength {
+  const char* file;
+  const char* from;
+  const char* to;
+  const char* element;
+};
+
+class HugeLengthIsRefused : public ::testing::TestWithParam<HugeLength> {};
+
+TEST_P(HugeLengthIsRefused, NamingTheElement) {
+  // Finite but beyond a kilometre: later stages would size grids and integer keys from it.
+  BarrettCopy hand;
+  hand.edit(GetParam().file, GetParam().from, GetParam().to);
+  const LoadError e = loadError(hand.robot());
+  EXPECT_NE(e.file().find(GetParam().file), std::string::npos) << e.what();
+  EXPECT_EQ(e.element(), GetParam().element);
+  EXPECT_NE(e.message().find("mm is beyond"), std::string::npos) << e.what();
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    DhTranslationAndContact, HugeLengthIsRefused,
+    ::testing::Values(HugeLength{"barrett.xml", "<a>50</a>", "<a>1e300</a>", "a"},
+                      HugeLength{"barrett.xml", "<translation>25 0 -1</translation>",
+                                 "<translation>25 0 -1e7</translation>", "translation"},
+                      HugeLength{"virtual/contacts.xml", "<location>-22.000000", "<location>1e200",
+                                 "location"}));
+
 TEST(HostileNumbers, InRangeIndicesStillLoad) {
   // The checks refuse only what is out of range: a valid disableCollision pair is kept.
   BarrettCopy hand;

@@ -13,6 +13,7 @@ void fillFromResult(const PlanResult& result, RunRow& row) {
   if (!result.best.empty() && std::isfinite(result.best.front().energy))
     row.best_energy = result.best.front().energy;
   row.evaluations = result.evaluations;
+  row.illegal_repeats = result.illegal_repeats;
   row.seconds = result.seconds;
   row.final_seconds = result.final_seconds;
   row.final_grasps = static_cast<int>(result.final_grasps.size());
@@ -65,6 +66,7 @@ nlohmann::json runRowJson(const RunRow& row, const ModelPair& pair) {
           {"threads", row.spec.threads},
           {"best_energy", row.best_energy ? nlohmann::json(*row.best_energy) : nullptr},
           {"evaluations", orNull(row.evaluations)},
+          {"illegal_repeats", orNull(row.illegal_repeats)},
           {"seconds", orNull(row.seconds)},
           {"final_seconds", orNull(row.final_seconds)},
           {"final_grasps", orNull(row.final_grasps)},

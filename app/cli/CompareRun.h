@@ -28,6 +28,7 @@ struct RunRow {
   bool measured = false;              // the plan returned (it may still have been cut short)
   std::optional<double> best_energy;  // none when no legal state was found
   long evaluations = 0;
+  long illegal_repeats = 0;  // colliding states evaluated besides, the rest of the cost
   double seconds = 0.0;        // search and final stage
   double final_seconds = 0.0;  // of which the final stage
   int final_grasps = 0;

@@ -37,7 +37,9 @@ std::set<std::string> planOptionNames() {
           "selection-start",
           "final-candidates",
           "late-chains",
-          "neighbour-tries"};
+          "neighbour-tries",
+          "legal-target",
+          "adapt-start"};
 }
 
 namespace {
@@ -103,6 +105,8 @@ PlanRequest planRequestFromArgs(const CommandLine& args) {
   e.late_chains = static_cast<int>(args.integer("late-chains").value_or(e.late_chains));
   e.annealing.neighbour_tries =
       static_cast<int>(args.integer("neighbour-tries").value_or(e.annealing.neighbour_tries));
+  e.legal_target = args.number("legal-target").value_or(e.legal_target);
+  e.adapt_start = args.number("adapt-start").value_or(e.adapt_start);
   return r;
 }
 

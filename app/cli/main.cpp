@@ -29,7 +29,7 @@ const char* kUsage =
     "       [--chains M] [--chain-steps S] [--epoch-steps E] [--selection F] [--selection-start "
     "F]\n"
     "       [--late-chains L] [--neighbour-tries N] [--final-grasps K] [--final-candidates C]\n"
-    "       [--refine-steps R]\n"
+    "       [--refine-steps R] [--legal-target F] [--adapt-start F]\n"
     "       [--steps S] [--evaluations E] [--time-limit SEC] [--pc P] [--pm P] [--alpha A]\n"
     "       [--sampling 1..6] [--mutation repeat|truncate] [--k-sigma K] [--seed S]\n"
     "       [--threads T] [--energy contact|final] [--random lecuyer|xoshiro]\n"

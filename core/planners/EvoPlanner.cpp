@@ -27,6 +27,13 @@ void validate(const EvoParameters& p, const SearchSpace& space) {
   if (!(p.k_start >= 0) || !(p.k_end > p.k_start))
     fail("the schedule needs 0 <= k_start < k_end, got " + std::to_string(p.k_start) + " and " +
          std::to_string(p.k_end));
+  if (!(p.legal_target >= 0 && p.legal_target < 1))
+    fail("the legal target must be a fraction in [0, 1), got " + std::to_string(p.legal_target));
+  if (!(p.adapt_start >= 0 && p.adapt_start <= 1))
+    fail("the adaptation start must be a fraction of the steps in [0, 1], got " +
+         std::to_string(p.adapt_start));
+  if (!(p.step_shrink > 0 && p.step_shrink < 1) || !(p.min_step_scale > 0 && p.min_step_scale <= 1))
+    fail("the step shrink and the smallest step scale must be in (0, 1)");
   if (p.max_initial_attempts < 1) fail("the initial draw limit must be positive");
   requireNonZeroRanges(space, "evo");
   if (p.annealing.neighbour_tries < 1)
@@ -57,7 +64,21 @@ struct AnnealingChain {
   long illegal = 0;
   double epoch_best = std::numeric_limits<double>::infinity();
   std::size_t list = 0;  // the best list this chain feeds (its index at the start)
+  double step_scale = 1;  // of GraspIt!'s neighbour scale J
+  std::vector<double> J;  // J × step_scale
 };
+
+// After an epoch: steps shrink while too few neighbours were legal and grow back (up to
+// GraspIt!'s) while more were.
+void adaptSteps(AnnealingChain& ch, const EvoParameters& P, const std::vector<double>& J) {
+  if (P.legal_target <= 0) return;
+  const double tried = static_cast<double>(ch.evaluations + ch.illegal);
+  if (tried <= 0) return;
+  const double legal = static_cast<double>(ch.evaluations) / tried;
+  ch.step_scale = legal < P.legal_target ? std::max(P.min_step_scale, ch.step_scale * P.step_shrink)
+                                         : std::min(1.0, ch.step_scale / P.step_shrink);
+  for (std::size_t v = 0; v < J.size(); ++v) ch.J[v] = J[v] * ch.step_scale;
+}
 
 BestList mergedBest(const SearchSpace& space, double radius, const AnnealingParameters& a,
                     const std::vector<BestList>& lists) {
@@ -110,6 +131,8 @@ void selectChains(std::vector<AnnealingChain>& chains, std::vector<std::size_t>&
     const AnnealingChain& good = chains[order[i]];
     worst.state = good.state;
     worst.energy = good.energy;
+    worst.step_scale = good.step_scale;
+    worst.J = good.J;
   }
 }
 
@@ -144,6 +167,7 @@ PlanResult EvoPlanner::run(std::uint64_t seed, PlanObserver* observer, const Sto
     chains[c].state.resize(static_cast<std::size_t>(dim));
     chains[c].candidate.resize(static_cast<std::size_t>(dim));
     chains[c].list = c;
+    chains[c].J = J;
   }
   std::atomic<bool> aborted{false};
   const auto outOfTime = [&] {
@@ -227,14 +251,16 @@ PlanResult EvoPlanner::run(std::uint64_t seed, PlanObserver* observer, const Sto
         [&](std::size_t b, std::size_t e, int w) {
           for (std::size_t c = b; c < e && !aborted; ++c) {
             Rng rng = Rng::stream(seed, P.random, static_cast<std::uint64_t>(epoch), c);
-            if (!advanceChain(chains[c], lists[chains[c].list], space_, objective_, w, P, J.data(),
-                              done, length, rng, outOfTime))
+            if (!advanceChain(chains[c], lists[chains[c].list], space_, objective_, w, P,
+                              chains[c].J.data(), done, length, rng, outOfTime))
               aborted = true;
           }
         },
         1);
     double epoch_best = std::numeric_limits<double>::infinity();
-    for (const AnnealingChain& c : chains) {
+    const bool adapting = static_cast<double>(done) >= P.adapt_start * static_cast<double>(P.steps);
+    for (AnnealingChain& c : chains) {
+      if (adapting) adaptSteps(c, P, J);
       result.evaluations += c.evaluations;
       result.illegal_repeats += c.illegal;
       epoch_best = std::min(epoch_best, c.epoch_best);

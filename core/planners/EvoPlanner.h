@@ -27,6 +27,15 @@ struct EvoParameters {
   // k_start to k_end over a chain's `steps` (GraspIt!'s own run spans 30,000 to 70,000).
   double k_start = 30000;
   double k_end = 70000;
+  // From `adapt_start` (a fraction of the steps) on, each chain scales its neighbour steps so
+  // that about this fraction of its neighbours are legal (0: GraspIt!'s fixed steps). Chains on
+  // the surface draw mostly colliding neighbours, each a full collision test; smaller steps
+  // there are both cheaper and a finer local search. Adapting from the start instead shrinks
+  // the steps of the exploration too, and loses basins (docs/experiments.md).
+  double legal_target = 0.4;
+  double adapt_start = 0.5;
+  double step_shrink = 0.8;    // the scale's factor per epoch below (or, inverted, above) target
+  double min_step_scale = 0.05;
   AnnealingParameters annealing;       // Ingber constants, neighbour tries, best-list settings
   long max_initial_attempts = 100000;  // uniform draws for each chain's legal start
   RandomKind random = RandomKind::LEcuyer;

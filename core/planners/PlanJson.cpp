@@ -195,6 +195,7 @@ void evoJson(const EvoParameters& p, nlohmann::json& j) {
   j["selection_start"] = p.selection_start;
   j["late_chains"] = p.late_chains;
   j["legal_target"] = p.legal_target;
+  j["adapt_start"] = p.adapt_start;
   j["k_start"] = p.k_start;
   j["k_end"] = p.k_end;
 }
@@ -254,6 +255,7 @@ PlanRequest planRequestFromJson(const std::string& planner, const nlohmann::json
   e.selection_start = j.value("selection_start", e.selection_start);
   e.late_chains = j.value("late_chains", e.late_chains);
   e.legal_target = j.value("legal_target", e.legal_target);
+  e.adapt_start = j.value("adapt_start", e.adapt_start);
   e.k_start = j.value("k_start", e.k_start);
   e.k_end = j.value("k_end", e.k_end);
   r.energy = j.value("energy", r.energy);

@@ -133,6 +133,30 @@ TEST(EvoPlanner, FindsTheBowlsMinimumBesideTheIllegalBox) {
     EXPECT_LE(r.curves.best[i], r.curves.best[i - 1]);
 }
 
+// The bowl's minimum sits beside the illegal box, where about one in twenty of GraspIt!'s steps
+// collides; chains asked for 99 % legal neighbours shrink their steps in the second half, collide
+// far less there and still find the minimum.
+TEST(EvoPlanner, AdaptedStepsCollideLessNearTheIllegalRegion) {
+  const SearchSpace space = syntheticSpace();
+  PlanResult runs[2];
+  for (const bool adapt : {false, true}) {
+    BowlObjective bowl(space);
+    EvoParameters p;
+    p.legal_target = adapt ? 0.99 : 0.0;
+    runs[adapt] = EvoPlanner(space, bowl, p, {}, 100.0).run(3);
+  }
+  const PlanResult &fixed = runs[0], &adapted = runs[1];
+  EXPECT_EQ(adapted.generations, fixed.generations);
+  EXPECT_LT(adapted.illegal_repeats, fixed.illegal_repeats * 3 / 4)
+      << "fixed " << fixed.illegal_repeats << ", adapted " << adapted.illegal_repeats;
+  ASSERT_FALSE(adapted.best.empty());
+  EXPECT_LT(adapted.best.front().energy, 0.5);
+  // Adaptation only starts half-way: the first half of both runs is the same run.
+  const std::size_t half = fixed.curves.best.size() / 2;
+  for (std::size_t i = 0; i < half; ++i)
+    EXPECT_EQ(adapted.curves.best[i], fixed.curves.best[i]) << "curve point " << i;
+}
+
 TEST(EvoPlanner, SameSeedSameResultAtOneAndTwoThreads) {
   const SearchSpace space = syntheticSpace();
   PlanResult runs[3];

@@ -63,7 +63,7 @@ struct AnnealingChain {
   long evaluations = 0;  // this epoch's
   long illegal = 0;
   double epoch_best = std::numeric_limits<double>::infinity();
-  std::size_t list = 0;  // the best list this chain feeds (its index at the start)
+  std::size_t list = 0;   // the best list this chain feeds (its index at the start)
   double step_scale = 1;  // of GraspIt!'s neighbour scale J
   std::vector<double> J;  // J × step_scale
 };

@@ -34,7 +34,7 @@ struct EvoParameters {
   // the steps of the exploration too, and loses basins (docs/experiments.md).
   double legal_target = 0.4;
   double adapt_start = 0.5;
-  double step_shrink = 0.8;    // the scale's factor per epoch below (or, inverted, above) target
+  double step_shrink = 0.8;  // the scale's factor per epoch below (or, inverted, above) target
   double min_step_scale = 0.05;
   AnnealingParameters annealing;       // Ingber constants, neighbour tries, best-list settings
   long max_initial_attempts = 100000;  // uniform draws for each chain's legal start

@@ -113,13 +113,15 @@ std::optional<long long> parseWhole(std::string_view token, long long lo, long l
   const bool negative = !token.empty() && token[0] == '-';
   if (!token.empty() && (token[0] == '-' || token[0] == '+')) ++k;
   if (k == token.size()) return std::nullopt;
-  // Bounded by 2^62 while accumulating; every range asked for lies well inside.
+  // Stops before the value could pass 2^62 (checked ahead of the multiplication, which must
+  // not overflow); every range asked for lies well inside.
   constexpr long long kCap = 1LL << 62;
   long long value = 0;
   for (; k < token.size(); ++k) {
     if (token[k] < '0' || token[k] > '9') return std::nullopt;
-    value = value * 10 + (token[k] - '0');
-    if (value > kCap) return std::nullopt;
+    const int digit = token[k] - '0';
+    if (value > (kCap - digit) / 10) return std::nullopt;
+    value = value * 10 + digit;
   }
   if (negative) value = -value;
   if (value < lo || value > hi) return std::nullopt;

@@ -1,6 +1,8 @@
 // Evaluations per second of the planner's inner loop (pose + FK + legality + Q_pre), for
 // uniform random states and for legal states touching the object, on one thread and on all;
 // near_blocks16 repeats the near rate with the data in cache (see docs/evaluation-speed.md).
+// EnergyLive/... are the same rates with live contacts (one per link at its closest point to the
+// object, GraspIt!'s CONTACT_LIVE) instead of the hand file's virtual contacts.
 // GraspIt!'s own rates on this machine are in graspit-results/throughput.json.
 //
 //   bench_energy [--benchmark_filter=Barrett/glass]
@@ -30,12 +32,15 @@ struct Workload {
 };
 
 // Problems are expensive to build; each (hand, object) is built once for all its benchmarks.
-Workload& workload(const fs::path& hand, const fs::path& object) {
+Workload& workload(const fs::path& hand, const fs::path& object, ContactMode contacts) {
   static std::map<std::string, std::unique_ptr<Workload>> cache;
-  auto& slot = cache[hand.string() + "|" + object.string()];
+  auto& slot = cache[hand.string() + "|" + object.string() + "|" + contactModeName(contacts)];
   if (!slot) {
     slot = std::make_unique<Workload>();
-    slot->problem = std::make_unique<GraspProblem>(io::loadHand(hand), io::loadObject(object));
+    GraspProblemOptions options;
+    options.contacts = contacts;
+    slot->problem =
+        std::make_unique<GraspProblem>(io::loadHand(hand), io::loadObject(object), options);
     slot->uniform = sampleUniformStates(slot->problem->space(), 20000, 11);
     slot->near = sampleNearStates(*slot->problem, 500, 7);
   }
@@ -48,8 +53,8 @@ Workload& workload(const fs::path& hand, const fs::path& object) {
 // one before, so the work is the same as in the full cycle; the difference is the time spent
 // waiting for memory, which near contact is most of it.
 void run(benchmark::State& bench, const fs::path& hand, const fs::path& object, bool near,
-         int threads, std::size_t block = 0) {
-  Workload& w = workload(hand, object);
+         int threads, std::size_t block = 0, ContactMode contacts = ContactMode::Preset) {
+  Workload& w = workload(hand, object, contacts);
   const GraspProblem& problem = *w.problem;
   const std::vector<double>& states = near ? w.near : w.uniform;
   const auto stride = static_cast<std::size_t>(problem.space().size());
@@ -116,6 +121,21 @@ void registerAll() {
                                    "/threads:" + std::to_string(threads);
           benchmark::RegisterBenchmark(
               name.c_str(), [=](benchmark::State& s) { run(s, hand.file, object, near, threads); })
+              ->UseRealTime()
+              ->MinTime(threads == 1 ? 1.0 : 2.0);
+        }
+  for (const auto& [hand, objects] : cases)
+    for (const auto& object : objects)
+      for (bool near : {false, true})
+        for (int threads : all > 1 ? std::vector<int>{1, all} : std::vector<int>{1}) {
+          const std::string name = "EnergyLive/" + hand.name + "/" + object.stem().string() + "/" +
+                                   (near ? "near" : "uniform") +
+                                   "/threads:" + std::to_string(threads);
+          benchmark::RegisterBenchmark(name.c_str(),
+                                       [=](benchmark::State& s) {
+                                         run(s, hand.file, object, near, threads, 0,
+                                             ContactMode::Live);
+                                       })
               ->UseRealTime()
               ->MinTime(threads == 1 ? 1.0 : 2.0);
         }

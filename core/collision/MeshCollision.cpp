@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -24,6 +25,7 @@ struct CollisionMesh::Impl {
 
 struct CollisionScratch::Impl {
   std::vector<std::pair<int, int>> stack;
+  std::vector<double> bounds;  // meshClosestPair: each stacked pair's distance lower bound
 };
 
 const CollisionMesh::Impl& implOf(const CollisionMesh& mesh) {
@@ -285,6 +287,33 @@ bool treesWithin(const CollisionMesh::Impl& a, const CollisionMesh::Impl& b,
       });
 }
 
+// Squared distance between the closed triangles p and q (coordinates as for trianglesTouch), with
+// the closest points: disjoint triangles are closest at a corner of one and the other's face or
+// at an edge of each; crossing ones are 0 apart (a corner of p then stands for the common point).
+double triangleDistance2(const Vec3 (&p)[3], bool p_degenerate, const Vec3 (&q)[3],
+                         bool q_degenerate, Vec3& on_p, Vec3& on_q) {
+  double best = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 3; ++i) {
+    const Vec3 c = closestPointOnTriangle(p[i], q[0], q[1], q[2]);
+    const double d2 = (c - p[i]).squaredNorm();
+    if (d2 < best) best = d2, on_p = p[i], on_q = c;
+    const Vec3 e = closestPointOnTriangle(q[i], p[0], p[1], p[2]);
+    const double e2 = (e - q[i]).squaredNorm();
+    if (e2 < best) best = e2, on_p = e, on_q = q[i];
+  }
+  Vec3 c1, c2;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      const double d2 = closestPointsOnSegments(p[i], p[(i + 1) % 3], q[j], q[(j + 1) % 3], c1, c2);
+      if (d2 < best) best = d2, on_p = c1, on_q = c2;
+    }
+  if (best > 0.0 && trianglesTouch(p, p_degenerate, q, q_degenerate)) {
+    on_q = on_p;
+    return 0.0;
+  }
+  return best;
+}
+
 }  // namespace
 
 CollisionMesh::CollisionMesh(const TriangleMesh& mesh) {
@@ -335,6 +364,7 @@ CollisionScratch::CollisionScratch() : impl_(std::make_unique<Impl>()) {
   // Deep enough for the tree pairs we meet (about depth_a + depth_b entries), so even the first
   // query rarely grows it.
   impl_->stack.reserve(128);
+  impl_->bounds.reserve(128);
 }
 CollisionScratch::~CollisionScratch() = default;
 CollisionScratch::CollisionScratch(CollisionScratch&&) noexcept = default;
@@ -368,6 +398,77 @@ bool meshesWithin(const CollisionMesh& a, const Eigen::Isometry3d& X_WA, const C
   const Eigen::Matrix3d R = X_WA.linear().transpose() * X_WB.linear();
   const Vec3 T = X_WA.linear().transpose() * (X_WB.translation() - X_WA.translation());
   return treesWithin(ia, ib, R, T, distance_mm, implOf(scratch).stack, witness);
+}
+
+ClosestPair meshClosestPair(const CollisionMesh& a, const Eigen::Isometry3d& X_WA,
+                            const CollisionMesh& b, const Eigen::Isometry3d& X_WB,
+                            CollisionScratch& scratch, TrianglePair* witness) {
+  const CollisionMesh::Impl& ia = implOf(a);
+  const CollisionMesh::Impl& ib = implOf(b);
+  const Eigen::Matrix3d R = X_WA.linear().transpose() * X_WB.linear();
+  const Vec3 T = X_WA.linear().transpose() * (X_WB.translation() - X_WA.translation());
+  double best2 = std::numeric_limits<double>::infinity();
+  double best = best2;
+  Vec3 on_a = Vec3::Zero(), on_b = Vec3::Zero();  // a's frame
+  TrianglePair found;
+  const auto tryPair = [&](int ta, int tb) {
+    const PlacedPair pair(ia, ib, R, T, ta, tb);
+    Vec3 p = Vec3::Zero(), q = Vec3::Zero();
+    const double d2 = triangleDistance2(pair.p, pair.degenerate_a, pair.q, pair.degenerate_b, p, q);
+    if (d2 >= best2) return false;
+    const Vec3 origin = ia.bvh.vertices[ia.bvh.tri_indices[ta][0]];
+    best2 = d2;
+    best = std::sqrt(d2);
+    on_a = p + origin;
+    on_b = q + origin;
+    found = {ta, tb};
+    return d2 == 0.0;  // nothing is closer than touching: the walk may stop
+  };
+  if (witness && witness->a >= 0 && witness->a < ia.bvh.num_tris && witness->b >= 0 &&
+      witness->b < ib.bvh.num_tris)
+    tryPair(witness->a, witness->b);
+  // Branch and bound, the nearer of each two child pairs first so that the bound shrinks early.
+  auto& stack = implOf(scratch).stack;
+  auto& bounds = implOf(scratch).bounds;
+  stack.clear();
+  bounds.clear();
+  stack.emplace_back(0, 0);
+  bounds.push_back(0.0);
+  while (!stack.empty() && best2 > 0.0) {
+    const auto [na_index, nb_index] = stack.back();
+    const double bound = bounds.back();
+    stack.pop_back();
+    bounds.pop_back();
+    if (bound >= best) continue;
+    const fcl::BVNode<fcl::OBBRSSd>& na = ia.bvh.getBV(na_index);
+    const fcl::BVNode<fcl::OBBRSSd>& nb = ib.bvh.getBV(nb_index);
+    if (na.isLeaf() && nb.isLeaf()) {
+      if (tryPair(na.primitiveId(), nb.primitiveId())) break;
+      continue;
+    }
+    std::pair<int, int> first, second;
+    if (nb.isLeaf() || (!na.isLeaf() && ia.node_size[static_cast<std::size_t>(na_index)] >
+                                            ib.node_size[static_cast<std::size_t>(nb_index)])) {
+      first = {na.leftChild(), nb_index};
+      second = {na.rightChild(), nb_index};
+    } else {
+      first = {na_index, nb.leftChild()};
+      second = {na_index, nb.rightChild()};
+    }
+    double d_first =
+        fcl::distance(R, T, ia.bvh.getBV(first.first).bv, ib.bvh.getBV(first.second).bv);
+    double d_second =
+        fcl::distance(R, T, ia.bvh.getBV(second.first).bv, ib.bvh.getBV(second.second).bv);
+    if (d_first > d_second) std::swap(first, second), std::swap(d_first, d_second);
+    if (d_second < best) stack.push_back(second), bounds.push_back(d_second);
+    if (d_first < best) stack.push_back(first), bounds.push_back(d_first);
+  }
+  if (witness) *witness = found;
+  ClosestPair result;
+  result.distance = best;
+  result.p_W_on_a = X_WA * on_a;
+  result.p_W_on_b = X_WA * on_b;
+  return result;
 }
 
 double meshDistance(const CollisionMesh& a, const Eigen::Isometry3d& X_WA, const CollisionMesh& b,

@@ -106,6 +106,21 @@ bool meshesWithin(const CollisionMesh& a, const Eigen::Isometry3d& X_WA, const C
                   const Eigen::Isometry3d& X_WB, double distance_mm, CollisionScratch& scratch,
                   TrianglePair* witness = nullptr);
 
+// The exact closest pair of points of two triangle soups, for contact energies that need it on
+// every evaluation: the same tree walk as meshesWithin with the bound shrinking to the best pair
+// found so far (branch and bound on the swept-sphere distances), and allocation-free with a
+// scratch, unlike meshDistance. `witness` (as for meshesWithin) seeds the bound with a pair
+// from a nearby pose and receives the closest pair. The points are in world coordinates; the
+// distance is 0 when the surfaces touch or cross (the points are then a common point).
+struct ClosestPair {
+  double distance = 0.0;
+  Eigen::Vector3d p_W_on_a = Eigen::Vector3d::Zero();
+  Eigen::Vector3d p_W_on_b = Eigen::Vector3d::Zero();
+};
+ClosestPair meshClosestPair(const CollisionMesh& a, const Eigen::Isometry3d& X_WA,
+                            const CollisionMesh& b, const Eigen::Isometry3d& X_WB,
+                            CollisionScratch& scratch, TrianglePair* witness = nullptr);
+
 // Exact minimum distance between the two triangle soups, in mm. Never negative: it is 0 as soon
 // as the surfaces touch or cross (FCL computes no penetration depth between meshes; faces lying
 // on each other may come out as ~1e-16 instead of 0, so compare with a tolerance), and

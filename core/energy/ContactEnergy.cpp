@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "core/Errors.h"
+
 namespace evograsp {
 
 ContactTerm contactTerm(const Eigen::Vector3d& point_O, const Eigen::Vector3d& normal_O,
@@ -21,7 +23,8 @@ ContactTerm contactTerm(const Eigen::Vector3d& point_O, const Eigen::Vector3d& n
 
 double contactEnergy(const std::vector<VirtualContact>& contacts, const Eigen::Isometry3d& X_OH,
                      const std::vector<Eigen::Isometry3d>& X_HL, const MeshDistanceField& field) {
-  if (contacts.empty()) return 0.0;
+  if (contacts.empty())
+    throw InvalidArgument("contact energy: the hand has no virtual contacts (use live contacts)");
   // In batches, so that the distance field's cache misses for all contacts of a batch are in
   // flight together (see MeshDistanceField::prefetch); the arithmetic is the same per contact
   // and in the same order, so the sum is unchanged.

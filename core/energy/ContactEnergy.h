@@ -23,8 +23,9 @@ struct ContactTerm {
 
 // Q_pre: GraspIt!'s contact energy, the mean over the virtual contacts of
 // ‖δ‖ + 50 (1 − n·δ/‖δ‖), δ = closest object point − contact point (unsigned, never signed by
-// inside/outside). X_OH: hand in the object frame; X_HL: link poses in the hand frame. Returns
-// 0 for a hand without virtual contacts. Allocation-free.
+// inside/outside). X_OH: hand in the object frame; X_HL: link poses in the hand frame. Throws
+// InvalidArgument for a hand without virtual contacts (an energy of 0 would be a perfect
+// score). Allocation-free.
 double contactEnergy(const std::vector<VirtualContact>& contacts, const Eigen::Isometry3d& X_OH,
                      const std::vector<Eigen::Isometry3d>& X_HL, const MeshDistanceField& field);
 

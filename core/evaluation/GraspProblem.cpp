@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <future>
 
+#include "core/Errors.h"
 #include "core/cache/CachedDistanceField.h"
+#include "core/energy/AutoVirtualContacts.h"
 
 namespace evograsp {
 
@@ -11,7 +13,13 @@ GraspProblem::GraspProblem(HandModel hand, ObjectModel object, GraspProblemOptio
     : hand_(std::move(hand)),
       object_(std::move(object)),
       space_(options.space ? *options.space : SearchSpace::forHand(hand_)),
+      contact_mode_(resolveContactMode(options.contacts, hand_)),
       object_inverted_(signedVolume(object_.mesh) < 0) {
+  if (contact_mode_ == ContactMode::Preset && hand_.virtual_contacts.empty())
+    throw InvalidArgument(hand_.source_file + ": hand '" + hand_.name +
+                          "' has no virtual contacts for the preset contact mode; choose the "
+                          "live or auto contact mode");
+  if (contact_mode_ == ContactMode::Auto) hand_.virtual_contacts = generateVirtualContacts(hand_);
   // The collision model does not need the field: built beside it, it hides behind a field read
   // from the cache (a few tenths of a second each). The future waits in its destructor, also
   // when the field throws.

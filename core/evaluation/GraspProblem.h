@@ -8,6 +8,7 @@
 #include "core/collision/HandCollisionModel.h"
 #include "core/collision/LinkGapBound.h"
 #include "core/collision/SelfCollisionCells.h"
+#include "core/energy/ContactMode.h"
 #include "core/geometry/MeshDistanceField.h"
 #include "core/model/HandModel.h"
 #include "core/model/ObjectModel.h"
@@ -32,6 +33,9 @@ struct GraspProblemOptions {
   const BuildCache* cache = nullptr;
   // Where parallel builds run (null: a pool of the hardware's threads for the build).
   ThreadPool* pool = nullptr;
+  // The contact energy's contacts (defaultContactMode when absent). Auto replaces the hand's
+  // virtual contacts with ones generated from its links; preset needs the file's.
+  std::optional<ContactMode> contacts;
 };
 
 // Everything immutable about planning one hand on one object: the models, the search space and
@@ -39,12 +43,16 @@ struct GraspProblemOptions {
 // then shared read-only by every planner thread; per-thread state lives in EvaluationScratch.
 class GraspProblem {
  public:
+  // Throws InvalidArgument, naming the hand file, for the preset contact mode on a hand without
+  // virtual contacts (and for auto when none can be generated): never a silent energy of 0.
   GraspProblem(HandModel hand, ObjectModel object, GraspProblemOptions options = {});
   // The self-collision cells refer to the hand and the space held here, so the problem stays put.
   GraspProblem(const GraspProblem&) = delete;
   GraspProblem& operator=(const GraspProblem&) = delete;
 
+  // With the auto contact mode, its virtual contacts are the generated ones.
   const HandModel& hand() const { return hand_; }
+  ContactMode contactMode() const { return contact_mode_; }
   const ObjectModel& object() const { return object_; }
   const SearchSpace& space() const { return space_; }
   const MeshDistanceField& distanceField() const { return *field_; }
@@ -66,6 +74,7 @@ class GraspProblem {
   HandModel hand_;
   ObjectModel object_;
   SearchSpace space_;
+  ContactMode contact_mode_;
   std::unique_ptr<const MeshDistanceField> field_;
   std::unique_ptr<const HandCollisionModel> collision_;
   std::vector<LinkGapBound> gap_bounds_;

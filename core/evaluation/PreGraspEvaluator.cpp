@@ -9,7 +9,18 @@
 namespace evograsp {
 
 EvaluationScratch::EvaluationScratch(const GraspProblem& problem)
-    : hand(problem.hand()), dofs(problem.hand().dofCount()), self_cells(problem.hand()) {}
+    : hand(problem.hand()),
+      dofs(problem.hand().dofCount()),
+      self_cells(problem.hand()),
+      live_contacts(problem.hand().linkCount()) {}
+
+double preGraspEnergy(const GraspProblem& problem, const Eigen::Isometry3d& X_OH,
+                      EvaluationScratch& scratch) {
+  if (problem.contactMode() == ContactMode::Live)
+    return liveContactEnergy(problem.collision(), X_OH, scratch.hand.X_HL, scratch.live_contacts);
+  return contactEnergy(problem.hand().virtual_contacts, X_OH, scratch.hand.X_HL,
+                       problem.distanceField());
+}
 
 namespace {
 // `amplitudes` is null for postures that do not come from the space's amplitudes.
@@ -27,9 +38,8 @@ Evaluation evaluatePlaced(const GraspProblem& problem, const Eigen::Isometry3d& 
         cells && amplitudes ? cells->clearPairs(amplitudes, scratch.self_cells) : 0;
     e.legal = collision.clearOfSelf(scratch.hand.X_HL, scratch.collision, skip);
   }
-  e.energy = e.legal ? contactEnergy(problem.hand().virtual_contacts, X_OH, scratch.hand.X_HL,
-                                     problem.distanceField())
-                     : std::numeric_limits<double>::infinity();
+  e.energy =
+      e.legal ? preGraspEnergy(problem, X_OH, scratch) : std::numeric_limits<double>::infinity();
   return e;
 }
 }  // namespace

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "core/collision/HandCollisionModel.h"
+#include "core/energy/LiveContactEnergy.h"
 #include "core/evaluation/GraspProblem.h"
 #include "core/kinematics/HandState.h"
 
@@ -18,7 +19,8 @@ struct Evaluation {
   double energy = 0.0;
 };
 
-// One thread's working memory for evaluations: joint values, link poses, FCL traversal stack.
+// One thread's working memory for evaluations: joint values, link poses, FCL traversal stack,
+// the live contacts' closest pairs.
 // Create one per thread from the problem and reuse it; evaluating allocates nothing.
 struct EvaluationScratch {
   explicit EvaluationScratch(const GraspProblem& problem);
@@ -27,7 +29,13 @@ struct EvaluationScratch {
   Eigen::VectorXd dofs;
   HandCollisionScratch collision;
   SelfCollisionCellsScratch self_cells;
+  LiveContactScratch live_contacts;
 };
+
+// Q_pre of the hand placed at X_OH with the link poses in scratch.hand.X_HL, in the problem's
+// contact mode (legality not checked).
+double preGraspEnergy(const GraspProblem& problem, const Eigen::Isometry3d& X_OH,
+                      EvaluationScratch& scratch);
 
 // State (thesis chromosome) → hand pose and DOFs → legality → Q_pre. Self pairs that the
 // problem's self-collision cells prove apart for the state's amplitudes are not tested.

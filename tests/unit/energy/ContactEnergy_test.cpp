@@ -1,6 +1,8 @@
 // The contact energy on analytic cases: a virtual contact above a large square plate.
 #include "core/energy/ContactEnergy.h"
 
+#include "core/Errors.h"
+
 #include <gtest/gtest.h>
 
 namespace evograsp {
@@ -56,7 +58,10 @@ TEST_F(PlateEnergy, MeanOverContactsAndHandPose) {
   EXPECT_NEAR(e, expected, 1e-9);
 }
 
-TEST_F(PlateEnergy, NoContactsGiveZero) { EXPECT_EQ(energy({}), 0.0); }
+// A perfect 0 for a hand without contacts would end every search at once.
+TEST_F(PlateEnergy, NoContactsAreAnError) {
+  EXPECT_THROW(energy({}), InvalidArgument);
+}
 
 TEST(ContactTerm, MatchesTheFormula) {
   const ContactTerm t = contactTerm({0, 0, 2}, {0, 1, 0}, {0, 2, 0});

@@ -5,6 +5,7 @@
 #include "app/cli/StatesFile.h"
 #include "core/Errors.h"
 #include "core/energy/ContactEnergy.h"
+#include "core/energy/LiveContactEnergy.h"
 #include "core/evaluation/PreGraspEvaluator.h"
 
 namespace evograsp::cli {
@@ -27,9 +28,9 @@ nlohmann::json energyJson(const GraspProblem& problem, const StatePlacement& p, 
   }
   nlohmann::json result = {
       {"legal", e.legal},
-      {"energy", e.legal ? nlohmann::json(contactEnergy(hand.virtual_contacts, p.X_OH,
-                                                        scratch.hand.X_HL, problem.distanceField()))
+      {"energy", e.legal ? nlohmann::json(preGraspEnergy(problem, p.X_OH, scratch))
                          : nlohmann::json(nullptr)},
+      {"contact_mode", contactModeName(problem.contactMode())},
       {"colliding_links", colliding},
       {"collides_with_object", report.with_object != 0},
       {"self_collision", report.with_hand != 0},
@@ -42,16 +43,24 @@ nlohmann::json energyJson(const GraspProblem& problem, const StatePlacement& p, 
     throw Error("internal: culled and exact collision checks disagree for this pose");
   if (contacts) {
     nlohmann::json terms = nlohmann::json::array();
-    for (const VirtualContact& c : hand.virtual_contacts) {
-      const Eigen::Isometry3d X_OL = p.X_OH * scratch.hand.X_HL[static_cast<std::size_t>(c.link)];
-      const Eigen::Vector3d point = X_OL * c.p_L;
-      const ContactTerm t =
-          contactTerm(point, X_OL.linear() * c.n_L, problem.distanceField().closest(point).point);
-      terms.push_back({{"link", hand.links[static_cast<std::size_t>(c.link)].name},
-                       {"point", {point.x(), point.y(), point.z()}},
+    const auto addTerm = [&](int link, const ContactTerm& t) {
+      terms.push_back({{"link", hand.links[static_cast<std::size_t>(link)].name},
+                       {"point", {t.point_O.x(), t.point_O.y(), t.point_O.z()}},
                        {"distance", t.distance},
                        {"alignment", t.alignment},
                        {"energy", t.energy}});
+    };
+    if (problem.contactMode() == ContactMode::Live)
+      for (const LiveContact& c :
+           liveContacts(problem.collision(), p.X_OH, scratch.hand.X_HL, scratch.live_contacts))
+        addTerm(c.link, c.term);
+    for (const VirtualContact& c : problem.contactMode() == ContactMode::Live
+                                       ? std::vector<VirtualContact>()
+                                       : hand.virtual_contacts) {
+      const Eigen::Isometry3d X_OL = p.X_OH * scratch.hand.X_HL[static_cast<std::size_t>(c.link)];
+      const Eigen::Vector3d point = X_OL * c.p_L;
+      addTerm(c.link, contactTerm(point, X_OL.linear() * c.n_L,
+                                  problem.distanceField().closest(point).point));
     }
     result["contacts"] = terms;
   }
@@ -61,8 +70,9 @@ nlohmann::json energyJson(const GraspProblem& problem, const StatePlacement& p, 
 }  // namespace
 
 nlohmann::json runEnergy(const CommandLine& args) {
-  args.accept({"hand", "object", "scale", "state", "pose", "dofs", "states"},
-              {"contacts", "no-cache"});
+  // --contacts MODE picks the contacts; a bare --contacts (or --contact-terms) lists the terms.
+  args.accept({"hand", "object", "scale", "state", "pose", "dofs", "states", "contacts"},
+              {"contacts", "contact-terms", "no-cache"});
   const bool by_state = args.has("state");
   const bool by_file = args.has("states");
   if (int(by_state) + int(args.has("pose") || args.has("dofs")) + int(by_file) != 1)
@@ -72,7 +82,7 @@ nlohmann::json runEnergy(const CommandLine& args) {
 
   const auto problem = loadProblem(args);
   EvaluationScratch scratch(*problem);
-  const bool contacts = args.flag("contacts");
+  const bool contacts = args.flag("contacts") || args.flag("contact-terms");
   if (by_file) {
     const std::string file = args.required("states");
     const std::size_t failed = runStatesFile(

@@ -34,7 +34,7 @@ class ProgressPrinter final : public PlanObserver {
 
 nlohmann::json runPlan(const CommandLine& args) {
   std::set<std::string> accepted = planOptionNames();
-  accepted.insert({"hand", "object", "scale", "out"});
+  accepted.insert({"hand", "object", "scale", "out", "contacts"});
   args.accept(accepted, {"no-cache"});
   const PlanRequest request = planRequestFromArgs(args);
   const auto problem = loadProblem(args);

@@ -13,6 +13,16 @@
 
 namespace evograsp::cli {
 
+std::optional<ContactMode> contactModeArg(const CommandLine& args) {
+  const auto value = args.get("contacts");
+  if (!value) return std::nullopt;
+  try {
+    return parseContactMode(*value);
+  } catch (const InvalidArgument& e) {
+    throw UsageError{std::string("--contacts: ") + e.what()};
+  }
+}
+
 std::unique_ptr<GraspProblem> loadProblem(const CommandLine& args) {
   const auto start = std::chrono::steady_clock::now();
   const auto resources = io::ResourceLocator::fromEnvironment();
@@ -25,12 +35,13 @@ std::unique_ptr<GraspProblem> loadProblem(const CommandLine& args) {
       args.flag("no-cache") ? std::filesystem::path() : BuildCache::defaultDirectory(), &std::cerr);
   GraspProblemOptions problem_options;
   problem_options.cache = &cache;
+  problem_options.contacts = contactModeArg(args);
   auto problem =
       std::make_unique<GraspProblem>(std::move(hand), std::move(object), problem_options);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cerr << "loaded " << problem->hand().name << " and " << problem->object().name << " in "
-            << seconds << " s\n";
+            << seconds << " s (" << contactModeName(problem->contactMode()) << " contacts)\n";
   return problem;
 }
 

@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "app/cli/CommandLine.h"
 #include "core/evaluation/GraspProblem.h"
@@ -13,7 +14,13 @@ namespace evograsp::cli {
 // --hand, --object (and --scale for bare meshes) → a ready GraspProblem. Progress on stderr.
 // The object's distance field comes from the build cache (BuildCache::defaultDirectory())
 // unless the flag --no-cache is given; commands calling this accept that flag.
+// --contacts preset|live|auto picks the contact energy's contacts (absent: preset when the hand
+// has virtual contacts, otherwise live); commands calling this accept that option.
 std::unique_ptr<GraspProblem> loadProblem(const CommandLine& args);
+
+// The --contacts value, nullopt when absent (the hand's default then applies). A bare
+// --contacts (energy's flag listing the terms) is not a mode. UsageError for other values.
+std::optional<ContactMode> contactModeArg(const CommandLine& args);
 
 // "--pose tx ty tz qw qx qy qz": mm and a unit quaternion (w first). A quaternion within 1e-3
 // of unit length is normalised; anything else is an error, as are non-finite values.

@@ -26,14 +26,16 @@ nlohmann::json qualityJson(const GraspProblem& problem, const StatePlacement& p,
             "the object's mesh is inside out (faces point inward); contact normals were flipped";
   if (!f.quality.note.empty()) note += std::string(note.empty() ? "" : "; ") + f.quality.note;
   result["note"] = note;
+  result["contact_mode"] = contactModeName(problem.contactMode());
   return result;
 }
 
 }  // namespace
 
 nlohmann::json runQuality(const CommandLine& args) {
-  args.accept({"hand", "object", "scale", "pose", "dofs", "state", "states", "approach-mm"},
-              {"no-approach", "no-close", "point-contacts", "no-cache"});
+  args.accept(
+      {"hand", "object", "scale", "pose", "dofs", "state", "states", "approach-mm", "contacts"},
+      {"no-approach", "no-close", "point-contacts", "no-cache"});
   const bool by_file = args.has("states");
   if (by_file && (args.has("state") || args.has("pose") || args.has("dofs")))
     throw UsageError{"'quality' takes --states FILE or one placement, not both"};

@@ -109,9 +109,9 @@ void lookAtHand(const Eigen::Vector3d& object_centre, const Eigen::Vector3d& han
 }  // namespace
 
 nlohmann::json runRender(const CommandLine& args) {
-  args.accept(
-      {"hand", "object", "scale", "pose", "dofs", "state", "session", "out", "size", "label"},
-      {"virtual-contacts", "no-cache"});
+  args.accept({"hand", "object", "scale", "pose", "dofs", "state", "session", "out", "size",
+               "label", "contacts"},
+              {"virtual-contacts", "no-cache"});
   const int sources =
       int(args.has("pose") || args.has("dofs")) + int(args.has("state")) + int(args.has("session"));
   if (sources > 1) throw UsageError{"'render' takes one of --pose/--dofs, --state or --session"};
@@ -180,6 +180,7 @@ nlohmann::json runRender(const CommandLine& args) {
           {"height", options.height},
           {"hand", hand.name},
           {"object", problem->object().name},
+          {"contact_mode", contactModeName(problem->contactMode())},
           {"placement", placement.source},
           {"pose", poseJson(placement.X_OH)},
           {"dofs", vectorJson(placement.dofs)},

@@ -299,6 +299,7 @@ nlohmann::json planResultJson(const PlanResult& result, const PlanRequest& reque
   nlohmann::json out = {{"planner", result.planner},
                         {"hand", problem.hand().name},
                         {"object", problem.object().name},
+                        {"contact_mode", contactModeName(problem.contactMode())},
                         {"parameters", planParametersJson(request, space)},
                         {"seed", result.seed},
                         {"final_grasps", finalGraspsJson(result.final_grasps, problem.hand())},

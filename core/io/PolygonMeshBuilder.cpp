@@ -25,6 +25,59 @@ std::size_t quadSplitCorner(const std::vector<Eigen::Vector3d>& positions, const
   }
   return 0;
 }
+
+// Polygons up to this many corners are split by ear clipping (O(n^3) at worst), larger ones as
+// a fan, so that a hostile file of huge faces cannot make the split take minutes.
+constexpr std::size_t kMaxEarClippedCorners = 64;
+
+// Ear clipping in the polygon's own plane (projected along its Newell normal): the triangles
+// stay inside a concave polygon, as assimp's split kept them. Appends corner positions (0 to
+// count-1) to `out`; false when the polygon is too degenerate or tangled to clip, and the
+// caller then fans it.
+bool clipEars(const std::vector<Eigen::Vector3d>& positions, const int* corners, std::size_t count,
+              std::vector<std::size_t>& out) {
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+  for (std::size_t k = 0; k < count; ++k) {
+    const Eigen::Vector3d& a = positions[static_cast<std::size_t>(corners[k])];
+    const Eigen::Vector3d& b = positions[static_cast<std::size_t>(corners[(k + 1) % count])];
+    normal += a.cross(b);
+  }
+  Eigen::Index axis = 0;
+  normal.cwiseAbs().maxCoeff(&axis);
+  if (!(std::abs(normal[axis]) > 0)) return false;
+  const Eigen::Index u = (axis + 1) % 3, v = (axis + 2) % 3;
+  const double sign = normal[axis] > 0 ? 1.0 : -1.0;  // counter-clockwise in (u, v)
+  std::vector<Eigen::Vector2d> p(count);
+  for (std::size_t k = 0; k < count; ++k) {
+    const Eigen::Vector3d& q = positions[static_cast<std::size_t>(corners[k])];
+    p[k] = Eigen::Vector2d(q[u], sign * q[v]);
+  }
+  const auto cross = [&](std::size_t a, std::size_t b, std::size_t c) {
+    return (p[b] - p[a]).x() * (p[c] - p[a]).y() - (p[b] - p[a]).y() * (p[c] - p[a]).x();
+  };
+  std::vector<std::size_t> left(count);
+  for (std::size_t k = 0; k < count; ++k) left[k] = k;
+  while (left.size() > 3) {
+    bool clipped = false;
+    for (std::size_t i = 0; i < left.size() && !clipped; ++i) {
+      const std::size_t a = left[(i + left.size() - 1) % left.size()], b = left[i],
+                        c = left[(i + 1) % left.size()];
+      if (cross(a, b, c) <= 0) continue;  // reflex or flat: not an ear
+      bool empty = true;
+      for (const std::size_t q : left)
+        if (q != a && q != b && q != c && cross(a, b, q) >= 0 && cross(b, c, q) >= 0 &&
+            cross(c, a, q) >= 0)
+          empty = false;
+      if (!empty) continue;
+      out.insert(out.end(), {a, b, c});
+      left.erase(left.begin() + static_cast<std::ptrdiff_t>(i));
+      clipped = true;
+    }
+    if (!clipped) return false;
+  }
+  out.insert(out.end(), {left[0], left[1], left[2]});
+  return true;
+}
 }  // namespace
 
 PolygonMeshBuilder::PolygonMeshBuilder(std::vector<Eigen::Vector3d> positions)
@@ -33,6 +86,14 @@ PolygonMeshBuilder::PolygonMeshBuilder(std::vector<Eigen::Vector3d> positions)
 void PolygonMeshBuilder::addPolygon(const int* corners, std::size_t count) {
   if (count < 3) return;
   for (std::size_t k = 0; k < count; ++k) used_[static_cast<std::size_t>(corners[k])] = true;
+  if (count > 4 && count <= kMaxEarClippedCorners) {
+    ears_.clear();
+    if (clipEars(positions_, corners, count, ears_)) {
+      for (std::size_t k = 0; k + 2 < ears_.size(); k += 3)
+        triangles_.emplace_back(corners[ears_[k]], corners[ears_[k + 1]], corners[ears_[k + 2]]);
+      return;
+    }
+  }
   const std::size_t start = count == 4 ? quadSplitCorner(positions_, corners) : 0;
   const auto corner = [&](std::size_t k) { return corners[(start + k) % count]; };
   for (std::size_t k = 1; k + 1 < count; ++k)

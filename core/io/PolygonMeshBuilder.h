@@ -12,7 +12,8 @@ namespace evograsp::io {
 // JoinIdenticalVertices did for position-only meshes, so that OFF and PLY files read through
 // our own parsers give the very mesh they gave through assimp: the vertices that faces use,
 // in file order, bit-identical positions merged into the first; polygons split into triangles
-// (a quad from its reflex corner); faces that collapse (two corners at one position) dropped.
+// (a quad from its reflex corner, up to 64 corners by ear clipping, larger ones as a fan);
+// faces that collapse (two corners at one position) dropped.
 class PolygonMeshBuilder {
  public:
   explicit PolygonMeshBuilder(std::vector<Eigen::Vector3d> positions);
@@ -26,6 +27,7 @@ class PolygonMeshBuilder {
   std::vector<Eigen::Vector3d> positions_;
   std::vector<bool> used_;
   std::vector<Eigen::Vector3i> triangles_;  // indices into positions_
+  std::vector<std::size_t> ears_;           // scratch for clipEars
 };
 
 }  // namespace evograsp::io

@@ -14,7 +14,10 @@
 #include <QThread>
 #include <QVBoxLayout>
 
+#include <iostream>
+
 #include "core/Errors.h"
+#include "core/cache/BuildCache.h"
 #include "ui/GraspActions.h"
 #include "ui/PerformanceChart.h"
 #include "ui/ValidatedField.h"
@@ -85,6 +88,13 @@ void PlannerDialog::buildUi() {
     item->setToolTip(tr(kNeedsFinalGrasp));
   }
   search_form->addRow(tr("Energy"), energy_);
+  contacts_ = new QComboBox;
+  contacts_->setObjectName("contacts");
+  contacts_->addItem(tr("Auto-select (preset if the hand has them, else live)"), "");
+  contacts_->addItem(tr("Preset: the hand file's virtual contacts"), "preset");
+  contacts_->addItem(tr("Live: each link's closest point (GraspIt! CONTACT_LIVE)"), "live");
+  contacts_->addItem(tr("Generated from the link geometry"), "auto");
+  search_form->addRow(tr("Contacts"), contacts_);
 
   const auto field = [this](const QString& name, bool integer, NumberValidator::Check check,
                             const QString& help) {
@@ -278,6 +288,8 @@ PlannerSettings PlannerDialog::settings() const {
   PlannerSettings s;
   s.planner = parsePlannerName(planner_type_->currentData().toString().toStdString());
   s.energy = energy_->currentData().toString().toStdString();
+  if (const QString mode = contacts_->currentData().toString(); !mode.isEmpty())
+    s.contacts = parseContactMode(mode.toStdString());
   s.genetic.population = static_cast<int>(population_->integer());
   s.genetic.crossover_probability = pc_->number();
   s.genetic.mutation_probability = pm_->number();
@@ -299,6 +311,9 @@ void PlannerDialog::setSettings(const PlannerSettings& s) {
   planner_type_->setCurrentIndex(planner_type_->findData(QString(plannerName(s.planner))));
   const int energy = energy_->findData(QString::fromStdString(s.energy));
   energy_->setCurrentIndex(energy >= 0 ? energy : 0);
+  const int contacts =
+      contacts_->findData(s.contacts ? QString(contactModeName(*s.contacts)) : QString());
+  contacts_->setCurrentIndex(contacts >= 0 ? contacts : 0);
   population_->setNumber(s.genetic.population);
   pc_->setNumber(s.genetic.crossover_probability);
   pm_->setNumber(s.genetic.mutation_probability);
@@ -343,6 +358,7 @@ void PlannerDialog::updateControls() {
     if (f->parentWidget() != ga_group_ && f->parentWidget() != sa_group_) f->setEnabled(!running);
   planner_type_->setEnabled(!running);
   energy_->setEnabled(!running);
+  contacts_->setEnabled(!running);
   defaults_button_->setEnabled(!running);
   start_button_->setEnabled(!running && problem.isEmpty() && problem_ != nullptr);
   start_button_->setToolTip(problem_ == nullptr ? tr("Load a hand and an object first") : problem);
@@ -374,6 +390,19 @@ bool PlannerDialog::start() {
   } catch (const Error& e) {
     status_->setText(QString::fromStdString(e.what()));
     return false;
+  }
+  // Another contact mode than the loaded problem's: the same problem rebuilt in it (its distance
+  // field from the build cache, where loading put it).
+  HandModel preset_hand;
+  preset_hand.virtual_contacts = problem_->presetContacts();
+  if (resolveContactMode(s.contacts, preset_hand) != problem_->contactMode()) {
+    try {
+      const BuildCache cache(BuildCache::defaultDirectory(), &std::cerr);
+      problem_ = withContactMode(*problem_, s.contacts, &cache);
+    } catch (const Error& e) {
+      status_->setText(QString::fromStdString(e.what()));
+      return false;
+    }
   }
   result_.reset();
   best_table_->setRowCount(0);

@@ -91,6 +91,7 @@ class PlannerDialog final : public QDialog {
 
   QComboBox* planner_type_ = nullptr;
   QComboBox* energy_ = nullptr;
+  QComboBox* contacts_ = nullptr;
   QGroupBox* ga_group_ = nullptr;
   QGroupBox* sa_group_ = nullptr;
   ValidatedField* population_ = nullptr;

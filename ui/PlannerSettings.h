@@ -2,7 +2,10 @@
 
 #include <cstdint>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
+
+#include "core/energy/ContactMode.h"
 
 #include "core/planners/AnnealingPlanner.h"
 #include "core/planners/GeneticPlanner.h"
@@ -24,6 +27,8 @@ PlannerKind parsePlannerName(const std::string& name);
 struct PlannerSettings {
   PlannerKind planner = PlannerKind::Evo;
   std::string energy = "contact";  // "final" only once core/grasp provides Q_final
+  // The contact energy's contacts; absent: preset when the hand has virtual contacts, else live.
+  std::optional<ContactMode> contacts;
   GeneticParameters genetic;
   long sa_steps = AnnealingParameters{}.max_steps;  // SA step-counter end, as --steps
   long generations = kThesisGenerations;

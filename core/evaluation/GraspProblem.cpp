@@ -14,6 +14,7 @@ GraspProblem::GraspProblem(HandModel hand, ObjectModel object, GraspProblemOptio
       object_(std::move(object)),
       space_(options.space ? *options.space : SearchSpace::forHand(hand_)),
       contact_mode_(resolveContactMode(options.contacts, hand_)),
+      preset_contacts_(hand_.virtual_contacts),
       object_inverted_(signedVolume(object_.mesh) < 0) {
   if (contact_mode_ == ContactMode::Preset && hand_.virtual_contacts.empty())
     throw InvalidArgument(hand_.source_file + ": hand '" + hand_.name +
@@ -35,6 +36,18 @@ GraspProblem::GraspProblem(HandModel hand, ObjectModel object, GraspProblemOptio
   if (space_.amplitudeCount() <= max_amplitudes && !collision_->selfPairs().empty())
     self_cells_ =
         std::make_unique<SelfCollisionCells>(hand_, space_, *collision_, options.self_cells);
+}
+
+std::unique_ptr<GraspProblem> withContactMode(const GraspProblem& problem,
+                                              std::optional<ContactMode> mode,
+                                              const BuildCache* cache) {
+  HandModel hand = problem.hand();
+  hand.virtual_contacts = problem.presetContacts();
+  GraspProblemOptions options;
+  options.space = problem.space();
+  options.cache = cache;
+  options.contacts = mode;
+  return std::make_unique<GraspProblem>(std::move(hand), problem.object(), options);
 }
 
 }  // namespace evograsp

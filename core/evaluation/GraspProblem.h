@@ -53,6 +53,8 @@ class GraspProblem {
   // With the auto contact mode, its virtual contacts are the generated ones.
   const HandModel& hand() const { return hand_; }
   ContactMode contactMode() const { return contact_mode_; }
+  // The hand file's own virtual contacts, whatever the mode.
+  const std::vector<VirtualContact>& presetContacts() const { return preset_contacts_; }
   const ObjectModel& object() const { return object_; }
   const SearchSpace& space() const { return space_; }
   const MeshDistanceField& distanceField() const { return *field_; }
@@ -75,11 +77,19 @@ class GraspProblem {
   ObjectModel object_;
   SearchSpace space_;
   ContactMode contact_mode_;
+  std::vector<VirtualContact> preset_contacts_;
   std::unique_ptr<const MeshDistanceField> field_;
   std::unique_ptr<const HandCollisionModel> collision_;
   std::vector<LinkGapBound> gap_bounds_;
   std::unique_ptr<const SelfCollisionCells> self_cells_;
   bool object_inverted_ = false;
 };
+
+// The same hand (with its file's contacts), object and search space in another contact mode
+// (absent: the hand's default), for a choice made after loading. The distance field comes from
+// `cache` when it holds it. Throws as the constructor does.
+std::unique_ptr<GraspProblem> withContactMode(const GraspProblem& problem,
+                                              std::optional<ContactMode> mode,
+                                              const BuildCache* cache = nullptr);
 
 }  // namespace evograsp

@@ -16,3 +16,6 @@ endfunction()
 evograsp_gui_test(MainWindow_test)
 evograsp_gui_test(Launch_test)
 evograsp_gui_test(FinalGraspGui_test)
+evograsp_gui_test(PlannerDialogContacts_test)
+target_compile_definitions(PlannerDialogContacts_test PRIVATE
+                           EVOGRASP_TEST_RESOURCES="${EVOGRASP_RESOURCE_DIR}")

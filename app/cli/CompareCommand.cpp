@@ -17,6 +17,7 @@
 #include "app/cli/SlotScheduler.h"
 #include "app/cli/StopOnSignals.h"
 #include "core/Errors.h"
+#include "core/cache/BuildCache.h"
 
 namespace evograsp::cli {
 
@@ -36,7 +37,7 @@ void acceptCompareOptions(const CommandLine& args) {
   accepted.erase("seed");
   const std::set<std::string> own = compareOptionNames();
   accepted.insert(own.begin(), own.end());
-  args.accept(accepted);
+  args.accept(accepted, {"no-cache"});
 }
 
 // Pairs first, then planners, then seeds: the runs of one pair come together, so few problems
@@ -75,7 +76,9 @@ nlohmann::json runCompare(const CommandLine& args) {
   const std::vector<RunSpec> specs = runMatrix(pairs.size(), options);
   std::vector<int> runs_per_pair(pairs.size(), 0);
   for (const RunSpec& s : specs) ++runs_per_pair[s.pair];
-  SharedProblems problems(pairs, load, args.get("range"), runs_per_pair);
+  const BuildCache cache(
+      args.flag("no-cache") ? std::filesystem::path() : BuildCache::defaultDirectory(), &std::cerr);
+  SharedProblems problems(pairs, load, args.get("range"), runs_per_pair, &cache);
   CompareLog log(options.out_dir / "runs.jsonl", specs.size(), pairs);
   std::cerr << "compare: " << pairs.size() << " pairs x " << options.planners.size()
             << " planners x " << options.seeds.size() << " seeds = " << specs.size()

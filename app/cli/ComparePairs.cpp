@@ -141,14 +141,18 @@ std::vector<ModelPair> comparePairs(const std::string& spec, const io::ResourceL
 }
 
 std::unique_ptr<GraspProblem> loadPairProblem(const ModelPair& pair,
-                                              const io::ObjectLoadOptions& options) {
+                                              const io::ObjectLoadOptions& options,
+                                              const BuildCache* cache) {
   const auto start = std::chrono::steady_clock::now();
   HandModel hand = io::loadHand(pair.hand_file);
   ObjectModel object = io::loadObject(pair.object_file, options);
   // One write per message: runs on other threads print their progress meanwhile.
   std::ostringstream message;
   for (const auto& w : hand.warnings) message << "warning: " << pair.hand << ": " << w << "\n";
-  auto problem = std::make_unique<GraspProblem>(std::move(hand), std::move(object));
+  GraspProblemOptions problem_options;
+  problem_options.cache = cache;
+  auto problem =
+      std::make_unique<GraspProblem>(std::move(hand), std::move(object), problem_options);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   message << "loaded " << pair.label() << " in " << seconds << " s\n";

@@ -9,6 +9,10 @@
 #include "core/io/ObjectLoader.h"
 #include "core/io/ResourceLocator.h"
 
+namespace evograsp {
+class BuildCache;
+}
+
 namespace evograsp::cli {
 
 // One hand and one object of a comparison, their files found (they exist) but not yet loaded.
@@ -31,8 +35,9 @@ std::vector<ModelPair> comparePairs(const std::string& spec, const io::ResourceL
 std::filesystem::path graspitModelsDir();
 
 // Reads both models and builds the problem (a fraction of a second to seconds); warnings and the
-// time taken go to stderr.
+// time taken go to stderr. The object's distance field comes from `cache` when given.
 std::unique_ptr<GraspProblem> loadPairProblem(const ModelPair& pair,
-                                              const io::ObjectLoadOptions& options);
+                                              const io::ObjectLoadOptions& options,
+                                              const BuildCache* cache = nullptr);
 
 }  // namespace evograsp::cli

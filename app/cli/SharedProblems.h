@@ -23,8 +23,10 @@ class SharedProblems {
   };
 
   // `runs_per_pair[i]`: how many runs will release pair i.
+  // `cache` (may be null) serves every load and must outlive this.
   SharedProblems(std::vector<ModelPair> pairs, io::ObjectLoadOptions options,
-                 std::optional<std::string> ranges, const std::vector<int>& runs_per_pair);
+                 std::optional<std::string> ranges, const std::vector<int>& runs_per_pair,
+                 const BuildCache* cache = nullptr);
 
   const std::vector<ModelPair>& pairs() const { return pairs_; }
   // The pair's problem, loading it on first use; a failed load is kept and returned to every run.
@@ -44,6 +46,7 @@ class SharedProblems {
   std::vector<ModelPair> pairs_;
   io::ObjectLoadOptions options_;
   std::optional<std::string> ranges_;
+  const BuildCache* cache_;
   std::vector<std::unique_ptr<Slot>> slots_;
 };
 

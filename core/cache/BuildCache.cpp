@@ -57,7 +57,8 @@ fs::path BuildCache::fileFor(const std::string& kind, const ContentHash::Digest&
 }
 
 void BuildCache::note(const std::string& message) const {
-  if (notes_) *notes_ << "cache: " << message << "\n";
+  // One write, so that notes of concurrent loads (compare) do not interleave.
+  if (notes_) *notes_ << ("cache: " + message + "\n") << std::flush;
 }
 
 CacheImage& CacheImage::operator=(CacheImage&& other) noexcept {

@@ -16,6 +16,7 @@
 #include <QStandardItemModel>
 #include <QTableWidget>
 #include <QTemporaryDir>
+#include <QTimer>
 #include <QtTest>
 #include <memory>
 
@@ -312,6 +313,38 @@ class MainWindowTest : public QObject {
     QVERIFY2(message.contains("no legal state"), qPrintable(message));
     QVERIFY(standalone.statusLabel()->text().contains("no legal state"));
     QCOMPARE(standalone.bestTable()->rowCount(), 0);
+  }
+
+  // Last: a new problem clears the plan results the tests above read.
+  void loadsInTheBackgroundWhileTheWindowStaysResponsive() {
+    // A problem that is not the current one, so the load really builds something.
+    QSignalSpy ready(window_.get(), &MainWindow::problemReady);
+    QVERIFY(window_->openProblemInBackground("barrett", "bottle"));
+    QVERIFY(window_->loading());
+    QVERIFY(!window_->openProblemInBackground("barrett", "mug"));  // one load at a time
+    QVERIFY(!window_->findChild<QWidget*>("loadProgress")->isHidden());
+    // The event loop runs meanwhile: a timer fires before the models are in.
+    bool ticked = false;
+    QTimer::singleShot(0, [&] { ticked = true; });
+    QTRY_VERIFY_WITH_TIMEOUT(ticked, 2000);
+    QVERIFY(ready.wait(120000) || ready.count() == 1);
+    QCOMPARE(ready.count(), 1);
+    QVERIFY(!window_->loading());
+    QVERIFY(window_->windowTitle().contains("bottle"));
+    QCOMPARE(window_->objectSpec(), QString("bottle"));
+    QVERIFY(window_->findChild<QWidget*>("loadProgress")->isHidden());
+
+    // A failing load is a message, not a crash, and keeps what was shown.
+    QSignalSpy failed(window_.get(), &MainWindow::problemFailed);
+    render::GraspScene* scene = window_->scene();
+    QString text;
+    bool seen = false;
+    test::closeNextMessageBox(text, seen);
+    QVERIFY(window_->openProblemInBackground("no_such_hand", "bottle"));
+    QVERIFY(failed.wait(30000) || failed.count() == 1);
+    QTRY_VERIFY_WITH_TIMEOUT(seen, 5000);
+    QVERIFY2(text.contains("no_such_hand"), qPrintable(text));
+    QCOMPARE(window_->scene(), scene);
   }
 
   void cleanupTestCase() { window_.reset(); }

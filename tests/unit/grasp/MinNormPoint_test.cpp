@@ -19,11 +19,14 @@ namespace {
 std::atomic<bool> g_counting{false};
 std::atomic<long> g_allocations{0};
 }  // namespace
+// Not under AddressSanitizer, which owns malloc (the hook would hand it glibc's blocks).
+#if !defined(__SANITIZE_ADDRESS__)
 extern "C" void* __libc_malloc(std::size_t size);
 extern "C" void* malloc(std::size_t size) {
   if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
   return __libc_malloc(size);
 }
+#endif
 
 namespace evograsp {
 namespace {
@@ -406,6 +409,9 @@ TEST(MinNormPoint, InvalidInputsAndTheIterationCap) {
 }
 
 TEST(MinNormPoint, NeverAllocates) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "allocations are not counted under AddressSanitizer";
+#endif
   std::mt19937 rng(30);
   const auto p = randomPoints<6>(rng, 80, 0.5);
   const auto q = randomPoints<6>(rng, 80, 3.0);

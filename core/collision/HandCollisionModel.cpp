@@ -4,6 +4,8 @@
 #include <set>
 
 #include "core/Errors.h"
+#include "core/cache/CachedCollisionData.h"
+#include "core/cache/CachedDistanceField.h"
 #include "core/kinematics/HandState.h"
 
 namespace evograsp {
@@ -18,19 +20,21 @@ constexpr double kCullSlackMm = 1e-6;
 constexpr double kLinkFieldCellMm = 4.0;
 constexpr double kLinkFieldMarginMm = 4.0;
 constexpr double kLinkBinCellMm = 3.0;
+constexpr double kObjectBinCellMm = 2.0;
+constexpr double kLinkTreeMaxEdgeMm = 4.0;
 constexpr std::size_t kGridTargetRatio = 2;
 constexpr std::size_t kFineSplitRatio = 4;
 }  // namespace
 
 HandCollisionModel::HandCollisionModel(const HandModel& hand, const TriangleMesh& object_mesh,
-                                       HandCollisionOptions options)
-    : object_(object_mesh), object_bins_(object_mesh) {
+                                       HandCollisionOptions options, const BuildCache* cache)
+    : object_(object_mesh), object_bins_(cachedTriangleBins(object_mesh, kObjectBinCellMm, cache)) {
   if (hand.linkCount() > 64)
     throw InvalidArgument(hand.source_file + ": hands with more than 64 links are not supported");
   links_.reserve(hand.links.size());
   for (const Link& link : hand.links) {
     LinkData data{CollisionMesh(link.mesh),
-                  SurfaceSphereTree(link.mesh),
+                  cachedSphereTree(link.mesh, kLinkTreeMaxEdgeMm, cache),
                   boundingSphere(link.mesh),
                   link.collides,
                   nullptr,
@@ -86,8 +90,9 @@ HandCollisionModel::HandCollisionModel(const HandModel& hand, const TriangleMesh
       field_options.cell_mm = kLinkFieldCellMm;
       field_options.margin_mm = kLinkFieldMarginMm;
       field_options.coarse_margin_mm = 0;  // no outer grid
-      target.field = std::make_unique<const MeshDistanceField>(mesh, field_options);
-      target.bins = std::make_unique<const TriangleBins>(mesh, kLinkBinCellMm);
+      target.field = cachedDistanceField(mesh, field_options, cache);
+      target.bins =
+          std::make_unique<const TriangleBins>(cachedTriangleBins(mesh, kLinkBinCellMm, cache));
     }
   }
 }

@@ -15,6 +15,8 @@
 
 namespace evograsp {
 
+class BuildCache;
+
 struct HandCollisionOptions {
   // Radius of the spheres that cover each link's surface for culling. Smaller spheres cull
   // closer to the surface but cost more queries per link.
@@ -56,8 +58,10 @@ struct CollisionReport {
 // against the larger link's own distance bounds and slab bins); the rest use the tree walk.
 class HandCollisionModel {
  public:
+  // The link trees, the object's bins and the self-pair targets' fields come from `cache` when
+  // it holds them (null: built here).
   HandCollisionModel(const HandModel& hand, const TriangleMesh& object_mesh,
-                     HandCollisionOptions options = {});
+                     HandCollisionOptions options = {}, const BuildCache* cache = nullptr);
 
   // True when no link interpenetrates the object or another link. X_OH is the hand in the
   // object frame, X_HL the link poses in the hand frame. `field` is the object's distance field.

@@ -10,6 +10,9 @@
 
 namespace evograsp {
 
+class ByteReader;
+class ByteWriter;
+
 // Per-thread buffers of SurfaceSphereTree queries; reused so queries do not allocate.
 struct SphereTreeScratch {
   // Per target triangle, the query epoch in which it was last tested: a triangle listed in
@@ -32,6 +35,13 @@ class SurfaceSphereTree {
   // Triangles longer than `max_edge_mm` are split (for the tree only; the surface is the same)
   // so that a leaf near the object reaches only a handful of object triangles.
   explicit SurfaceSphereTree(const TriangleMesh& mesh, double max_edge_mm = 4.0);
+
+  // The byte image for the build cache, and back. fromBytes checks every index and the tree's
+  // depth against the image and throws CacheFormatError on a mismatch, so a damaged image never
+  // yields a tree whose walk leaves its arrays or its stack. writeBytes(fromBytes(image)) ==
+  // image.
+  void writeBytes(ByteWriter& out) const;
+  static SurfaceSphereTree fromBytes(ByteReader& in);
 
   // True when a triangle of this mesh, posed by X_OM in the field's frame, intersects or touches
   // a triangle of the field's mesh.
@@ -70,6 +80,7 @@ class SurfaceSphereTree {
   }
 
  private:
+  SurfaceSphereTree() = default;  // for fromBytes
   // One cache line per node: near contact a query visits a few hundred nodes of a tree of
   // megabytes, each a likely cache miss, so the sphere and the box it tests share a line.
   // Stored in float, rounded outwards: the sphere and the box still enclose the node's (double)

@@ -21,11 +21,11 @@ GraspProblem::GraspProblem(HandModel hand, ObjectModel object, GraspProblemOptio
                           "' has no virtual contacts for the preset contact mode; choose the "
                           "live or auto contact mode");
   if (contact_mode_ == ContactMode::Auto) hand_.virtual_contacts = generateVirtualContacts(hand_);
-  // The collision model does not need the field: built beside it, it hides behind a field read
-  // from the cache (a few tenths of a second each). The future waits in its destructor, also
-  // when the field throws.
+  // The collision model does not need the field, so the two load side by side, each from the
+  // cache when it holds them. The future waits in its destructor, also when the field throws.
   auto collision = std::async(std::launch::async, [this, &options] {
-    return std::make_unique<const HandCollisionModel>(hand_, object_.mesh, options.collision);
+    return std::make_unique<const HandCollisionModel>(hand_, object_.mesh, options.collision,
+                                                      options.cache);
   });
   field_ = cachedDistanceField(object_.mesh, options.distance_field, options.cache, options.pool);
   collision_ = collision.get();

@@ -17,8 +17,9 @@ constexpr std::size_t kMaxCells = std::size_t{1} << 32;
 // Tree depth is ~log2(triangles / leaf); the query stacks hold 128 entries, two per level.
 constexpr int kMaxBvhDepth = 60;
 
-void check(bool ok, const std::string& what) {
-  if (!ok) ByteReader::fail("distance field image: " + what);
+// Takes a literal, not a std::string: it runs once per element of arrays of millions.
+void check(bool ok, const char* what) {
+  if (!ok) ByteReader::fail(std::string("distance field image: ") + what);
 }
 
 }  // namespace

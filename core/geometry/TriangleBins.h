@@ -10,6 +10,9 @@
 
 namespace evograsp {
 
+class ByteReader;
+class ByteWriter;
+
 // A uniform grid over a mesh's bounds where each cell lists the triangles whose bounding box
 // overlaps it. Answers "which triangles can meet this small box" with a few array reads, which
 // the exact link-versus-object test needs many times per evaluation near contact.
@@ -23,6 +26,12 @@ namespace evograsp {
 class TriangleBins {
  public:
   explicit TriangleBins(const TriangleMesh& mesh, double cell_mm = 2.0);
+
+  // The byte image for the build cache, and back. fromBytes checks every size and index against
+  // the image and throws CacheFormatError on a mismatch, so a damaged image never yields bins
+  // that read out of bounds. writeBytes(fromBytes(image)) == image.
+  void writeBytes(ByteWriter& out) const;
+  static TriangleBins fromBytes(ByteReader& in);
 
   // Calls visit(t) for each triangle whose bounding box may overlap [lo, hi]; a triangle can be
   // visited more than once. Returns false early when visit returns false.
@@ -110,6 +119,7 @@ class TriangleBins {
   double cellMm() const { return cell_; }
 
  private:
+  TriangleBins() = default;  // for fromBytes
   struct Slab {
     Eigen::Vector3d n = Eigen::Vector3d::Zero();
     double o = 0;
@@ -188,8 +198,8 @@ class TriangleBins {
                   const std::vector<std::uint32_t>& count_of);
 
   Eigen::Vector3d origin_;
-  double cell_;
-  double inv_cell_;
+  double cell_ = 0;
+  double inv_cell_ = 0;
   Eigen::Vector3i dims_;
   std::vector<Cell> cells_;
   std::vector<Group> groups_;

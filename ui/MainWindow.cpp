@@ -383,8 +383,9 @@ void MainWindow::install(std::shared_ptr<const GraspProblem> problem, const QStr
   scratch_ = std::make_unique<EvaluationScratch>(*problem_);
   hand_spec_ = hand_spec;
   object_spec_ = object_spec;
-  for (const auto& w : problem_->hand().warnings)
-    statusBar()->showMessage(tr("warning: %1").arg(QString::fromStdString(w)), 10000);
+  for (const auto* warnings : {&problem_->hand().warnings, &problem_->object().warnings})
+    for (const auto& w : *warnings)
+      statusBar()->showMessage(tr("warning: %1").arg(QString::fromStdString(w)), 10000);
 
   const double size = std::max(20.0, 0.6 * problem_->object().max_radius);
   dragger_->scaleFactor.setValue(static_cast<float>(size), static_cast<float>(size),

@@ -149,6 +149,7 @@ std::unique_ptr<GraspProblem> loadPairProblem(const ModelPair& pair,
   // One write per message: runs on other threads print their progress meanwhile.
   std::ostringstream message;
   for (const auto& w : hand.warnings) message << "warning: " << pair.hand << ": " << w << "\n";
+  for (const auto& w : object.warnings) message << "warning: " << pair.object << ": " << w << "\n";
   GraspProblemOptions problem_options;
   problem_options.cache = cache;
   auto problem =

@@ -3,7 +3,9 @@
 namespace evograsp::cli {
 
 namespace {
-nlohmann::json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+nlohmann::json vec(const Eigen::Vector3d& v) {
+  return {v.x(), v.y(), v.z()};
+}
 }  // namespace
 
 nlohmann::json handSummary(const HandModel& hand) {
@@ -29,6 +31,8 @@ nlohmann::json handSummary(const HandModel& hand) {
   return {{"name", hand.name},
           {"type", hand.type},
           {"file", hand.source_file},
+          {"source_format", hand.source_format},
+          {"eigengrasp_source", hand.eigengrasp_source},
           {"dof_count", hand.dofCount()},
           {"joint_count", hand.jointCount()},
           {"chain_count", hand.chains.size()},
@@ -54,7 +58,8 @@ nlohmann::json objectSummary(const ObjectModel& object) {
           {"cog_mm", vec(object.cog)},
           {"max_radius_mm", object.max_radius},
           {"watertight", topology.watertight()},
-          {"open_edges", topology.open_edges}};
+          {"open_edges", topology.open_edges},
+          {"warnings", object.warnings}};
 }
 
 }  // namespace evograsp::cli

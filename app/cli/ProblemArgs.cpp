@@ -31,6 +31,7 @@ std::unique_ptr<GraspProblem> loadProblem(const CommandLine& args) {
   if (const auto scale = args.number("scale")) options.bare_mesh_scale = *scale;
   ObjectModel object = io::loadObject(resources.object(args.required("object")), options);
   for (const auto& w : hand.warnings) std::cerr << "warning: " << w << "\n";
+  for (const auto& w : object.warnings) std::cerr << "warning: " << w << "\n";
   const BuildCache cache(
       args.flag("no-cache") ? std::filesystem::path() : BuildCache::defaultDirectory(), &std::cerr);
   GraspProblemOptions problem_options;

@@ -3,6 +3,7 @@
 #include <tinyxml2.h>
 
 #include "core/Errors.h"
+#include "core/io/FileNameFallback.h"
 #include "core/io/MeshLoader.h"
 #include "core/io/XmlDocument.h"
 
@@ -38,7 +39,8 @@ BodyDescription loadBody(const std::filesystem::path& file, const FrictionTable&
              "unknown geometry type '" + type + "' (expected Inventor, off, ply or mesh)");
   const std::string geometry_name = doc.text(geometry);
   if (geometry_name.empty()) doc.fail(geometry, "empty geometry file name");
-  const std::filesystem::path geometry_file = file.parent_path() / geometry_name;
+  const std::filesystem::path geometry_file =
+      existingOrCaseMatch(file.parent_path() / geometry_name, body.warnings);
   try {
     body.mesh = loadMesh(geometry_file);
   } catch (const LoadError& e) {

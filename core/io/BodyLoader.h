@@ -3,6 +3,8 @@
 #include <Eigen/Core>
 #include <filesystem>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "core/geometry/TriangleMesh.h"
 #include "core/model/Material.h"
@@ -15,6 +17,7 @@ struct BodyDescription {
   Material material;
   double mass_g = 300.0;
   std::optional<Eigen::Vector3d> cog;
+  std::vector<std::string> warnings;  // problems worked around (a geometry file's letter case)
 };
 
 // Reads a body XML and its geometry. Materials must be known to `friction` (GraspIt! rejects

@@ -11,6 +11,7 @@
 #include "core/io/BodyLoader.h"
 #include "core/io/DofExpression.h"
 #include "core/io/EigenGraspLoader.h"
+#include "core/io/FileNameFallback.h"
 #include "core/io/VirtualContactLoader.h"
 #include "core/io/XmlDocument.h"
 #include "core/kinematics/HandState.h"
@@ -52,15 +53,17 @@ class HandReader {
     if (const auto* eigen = root.FirstChildElement("eigenGrasps")) {
       const std::string name = doc_.text(*eigen);
       if (name.empty()) doc_.fail(*eigen, "empty file name");
-      hand_.eigengrasps =
-          loadEigenGrasps(dir_ / name, hand_.dofMin(), hand_.dofMax(), hand_.warnings);
+      const std::filesystem::path file = existingOrCaseMatch(dir_ / name, hand_.warnings);
+      hand_.eigengrasps = loadEigenGrasps(file, hand_.dofMin(), hand_.dofMax(), hand_.warnings);
+      hand_.eigengrasp_source = file.string();
     } else {
       hand_.eigengrasps = EigenGraspBasis::identity(hand_.dofMin(), hand_.dofMax());
     }
     if (const auto* virt = root.FirstChildElement("virtualContacts")) {
       const std::string name = doc_.text(*virt);
       if (name.empty()) doc_.fail(*virt, "empty file name");
-      hand_.virtual_contacts = loadVirtualContacts(dir_ / name, hand_);
+      hand_.virtual_contacts =
+          loadVirtualContacts(existingOrCaseMatch(dir_ / name, hand_.warnings), hand_);
     }
     for (const auto* e = root.FirstChildElement("disableCollision"); e;
          e = e->NextSiblingElement("disableCollision")) {
@@ -135,10 +138,10 @@ class HandReader {
       else if (dyn == "Ball")
         count = 3;
       else if (dyn == "Fixed")
-        doc_.fail(*l, "dynamicJointType 'Fixed' is not supported (GraspIt! refuses it too)");
+        count = 0;  // rigid with the link before it (the chain's base for the first link)
       else
         doc_.fail(*l, "unknown dynamicJointType '" + dyn +
-                          "' (expected Revolute, Prismatic, Universal or Ball)");
+                          "' (expected Revolute, Prismatic, Universal, Ball or Fixed)");
       joints_used += count;
       if (joints_used > chain.joint_count)
         doc_.fail(*l, "links need " + std::to_string(joints_used) + " joints but the chain has " +
@@ -195,7 +198,13 @@ class HandReader {
     const double unit = revolute ? kDegToRad : 1.0;  // prismatic limits are mm, unconverted
     j.min = doc_.childNumber(e, "minValue") * unit;
     j.max = doc_.childNumber(e, "maxValue") * unit;
-    if (!(j.min <= j.max)) doc_.fail(e, "minValue is greater than maxValue");
+    if (!(j.min <= j.max)) {
+      const tinyxml2::XMLElement& lo = doc_.child(e, "minValue");
+      const tinyxml2::XMLElement& hi = doc_.child(e, "maxValue");
+      doc_.fail(e, "minValue " + doc_.text(lo) + " (line " + std::to_string(lo.GetLineNum()) +
+                       ") is greater than maxValue " + doc_.text(hi) + " (line " +
+                       std::to_string(hi.GetLineNum()) + ")");
+    }
     if (!revolute) {
       doc_.checkLength(variable, j.offset);
       doc_.checkLength(doc_.child(e, "minValue"), j.min);
@@ -237,10 +246,11 @@ class HandReader {
   int addLink(const tinyxml2::XMLElement& e, int chain, int index, int last_joint) {
     const std::string name = doc_.text(e);
     if (name.empty()) doc_.fail(e, "empty body file name");
-    const std::filesystem::path body_file = dir_ / "iv" / name;
+    const std::filesystem::path body_file = existingOrCaseMatch(dir_ / "iv" / name, hand_.warnings);
     auto cached = bodies_.find(body_file.string());
     if (cached == bodies_.end()) {
       cached = bodies_.emplace(body_file.string(), loadBody(body_file, friction_)).first;
+      for (const std::string& w : cached->second.warnings) hand_.warnings.push_back(w);
     }
     const BodyDescription& body = cached->second;
     Link link;

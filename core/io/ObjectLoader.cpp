@@ -18,6 +18,7 @@ ObjectModel loadObject(const std::filesystem::path& file, const ObjectLoadOption
     object.material = body.material;
     object.mass_g = body.mass_g;
     cog = body.cog;
+    object.warnings = std::move(body.warnings);
   } else {
     if (!(options.bare_mesh_scale > 0))
       throw LoadError(file.string(), "", "mesh scale must be positive");

@@ -10,7 +10,8 @@ void EigenGraspBasis::amplitudesToDofsUnclamped(const Eigen::Ref<const Eigen::Ve
   dofs = origin + scale.cwiseProduct(dofs);
 }
 
-Eigen::VectorXd EigenGraspBasis::dofsToAmplitudes(const Eigen::Ref<const Eigen::VectorXd>& dofs) const {
+Eigen::VectorXd EigenGraspBasis::dofsToAmplitudes(
+    const Eigen::Ref<const Eigen::VectorXd>& dofs) const {
   const Eigen::VectorXd centred = (dofs - origin).cwiseQuotient(scale);
   const Eigen::MatrixXd gram = vectors * vectors.transpose();
   return gram.ldlt().solve(vectors * centred);
@@ -23,8 +24,10 @@ EigenGraspBasis EigenGraspBasis::identity(const Eigen::VectorXd& dof_min,
   basis.vectors = Eigen::MatrixXd::Identity(n, n);
   basis.origin = 0.5 * (dof_min + dof_max);
   basis.scale = Eigen::VectorXd::Ones(n);
-  basis.amplitude_min = Eigen::VectorXd::Constant(n, -4.0);
-  basis.amplitude_max = Eigen::VectorXd::Constant(n, 4.0);
+  // Each amplitude spans its DOF's range exactly. GraspIt!'s fixed [-4, 4] clamps most of that
+  // range for a DOF of half a radian, and a planner then starts in the clamped posture.
+  basis.amplitude_min = dof_min - basis.origin;
+  basis.amplitude_max = dof_max - basis.origin;
   basis.eigenvalues.assign(static_cast<std::size_t>(n), 0.5);
   return basis;
 }

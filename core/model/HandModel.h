@@ -72,8 +72,8 @@ struct Chain {
 // A preset contact point on a link where the hand is expected to touch the object.
 struct VirtualContact {
   int link = 0;
-  Eigen::Vector3d p_L = Eigen::Vector3d::Zero();  // location, link frame
-  Eigen::Vector3d n_L = Eigen::Vector3d::UnitZ();  // unit outward normal, link frame
+  Eigen::Vector3d p_L = Eigen::Vector3d::Zero();             // location, link frame
+  Eigen::Vector3d n_L = Eigen::Vector3d::UnitZ();            // unit outward normal, link frame
   Eigen::Quaterniond R_LC = Eigen::Quaterniond::Identity();  // contact frame, z = normal
   double mu = 0.0;
   std::vector<Vector6d> friction_edges;
@@ -84,6 +84,9 @@ struct HandModel {
   std::string name;
   std::string type;
   std::string source_file;
+  std::string source_format = "graspit";  // the loader that read source_file
+  // Where the eigengrasps came from: the eigengrasp file's path, or "identity" (one per DOF).
+  std::string eigengrasp_source = "identity";
   std::vector<Link> links;  // links[0] is the palm
   std::vector<Chain> chains;
   std::vector<Joint> joints;

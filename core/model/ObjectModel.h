@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <string>
+#include <vector>
 
 #include "core/geometry/TriangleMesh.h"
 #include "core/model/Material.h"
@@ -18,6 +19,7 @@ struct ObjectModel {
   double mass_g = 300.0;
   Eigen::Vector3d cog = Eigen::Vector3d::Zero();  // declared, else the surface centroid
   double max_radius = 0.0;  // largest vertex distance from the cog: GraspIt!'s torque scale
+  std::vector<std::string> warnings;  // problems the loader worked around
 };
 
 }  // namespace evograsp

@@ -12,10 +12,14 @@
 
 namespace evograsp::test {
 
+// Two DOFs in [0, 1] and two eigengrasps along them with GraspIt!'s amplitude range [-4, 4], as
+// from an eigengrasp file without Limits.
 inline SearchSpace syntheticSpace() {
-  return SearchSpace(Eigen::Isometry3d::Identity(),
-                     EigenGraspBasis::identity(Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 1)),
-                     Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 1));
+  EigenGraspBasis basis = EigenGraspBasis::identity(Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 1));
+  basis.amplitude_min = Eigen::Vector2d::Constant(-4.0);
+  basis.amplitude_max = Eigen::Vector2d::Constant(4.0);
+  return SearchSpace(Eigen::Isometry3d::Identity(), basis, Eigen::Vector2d(0, 0),
+                     Eigen::Vector2d(1, 1));
 }
 
 // A bowl with its minimum (energy 0) at `target`, and a forbidden box around the origin in

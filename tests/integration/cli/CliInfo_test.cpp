@@ -35,6 +35,17 @@ TEST(CliInfo, GraspItModelsReportTheirCounts) {
   }
 }
 
+TEST(CliInfo, SaysWhereTheHandCameFrom) {
+  const auto r = runCommand(cliPath().string() + " info --hand barrett --object glass");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["hand"]["source_format"], "graspit");
+  const std::string eigen = j["hand"]["eigengrasp_source"];
+  EXPECT_NE(eigen.find("barrett_eigen.xml"), std::string::npos) << eigen;
+  EXPECT_EQ(j["hand"]["contact_mode"], "preset");
+  EXPECT_TRUE(j["object"]["warnings"].empty());
+}
+
 TEST(CliInfo, UnknownBuiltInNameFails) {
   const auto r = runCommand(cliPath().string() + " info --hand no_such_hand");
   EXPECT_EQ(r.exit_code, 1);

@@ -5,6 +5,7 @@
 
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 
 #include "support/TempDir.h"
@@ -130,9 +131,20 @@ TEST(CliCache, IsWrittenReusedDisabledAndRepaired) {
   const auto cold = runCommand(cli(dir.path()) + energy);
   ASSERT_EQ(cold.exit_code, 0) << cold.err;
   const auto cache_dir = dir.path() / "evograsp";
-  std::vector<std::filesystem::path> files;
-  for (const auto& e : std::filesystem::directory_iterator(cache_dir)) files.push_back(e.path());
-  ASSERT_EQ(files.size(), 1u);
+  // The object's distance field and triangle bins, each distinct link's sphere tree, and the
+  // fields and bins of the links that self-collision tests search. The object's field is by
+  // far the largest file.
+  std::vector<std::filesystem::path> files(1);
+  std::set<std::string> kinds;
+  for (const auto& e : std::filesystem::directory_iterator(cache_dir)) {
+    const std::string name = e.path().filename().string();
+    kinds.insert(name.substr(0, name.rfind('-')));
+    if (name.rfind("distance-field-", 0) == 0 &&
+        (files[0].empty() || e.file_size() > std::filesystem::file_size(files[0])))
+      files[0] = e.path();
+  }
+  EXPECT_EQ(kinds, (std::set<std::string>{"distance-field", "sphere-tree", "triangle-bins"}));
+  ASSERT_FALSE(files[0].empty());
   const auto warm = runCommand(cli(dir.path()) + energy);
   ASSERT_EQ(warm.exit_code, 0) << warm.err;
   EXPECT_EQ(warm.out, cold.out);

@@ -5,7 +5,10 @@ add_library(evograsp_core STATIC ${EVOGRASP_CORE_SOURCES})
 target_include_directories(evograsp_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/..")
 target_link_libraries(evograsp_core
   PUBLIC Eigen3::Eigen Threads::Threads nlohmann_json::nlohmann_json
-  PRIVATE evograsp_warnings Coin::Coin assimp::assimp fcl Qhull::qhull_r tinyxml2::tinyxml2)
+  PRIVATE evograsp_warnings Coin::Coin assimp::assimp fcl Qhull::qhull_r tinyxml2::tinyxml2
+          ${urdfdom_LIBRARIES})
+# urdfdom's headers only reach io/Urdf*, its seam.
+target_include_directories(evograsp_core SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_compile_definitions(evograsp_core PRIVATE
   EVOGRASP_SOURCE_RESOURCE_DIR="${EVOGRASP_RESOURCE_DIR}")
 target_precompile_headers(evograsp_core PRIVATE

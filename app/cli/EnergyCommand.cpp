@@ -71,7 +71,8 @@ nlohmann::json energyJson(const GraspProblem& problem, const StatePlacement& p, 
 
 nlohmann::json runEnergy(const CommandLine& args) {
   // --contacts MODE picks the contacts; a bare --contacts (or --contact-terms) lists the terms.
-  args.accept({"hand", "object", "scale", "state", "pose", "dofs", "states", "contacts"},
+  args.accept(withHandFileOptions(
+                  {"hand", "object", "scale", "state", "pose", "dofs", "states", "contacts"}),
               {"contacts", "contact-terms", "no-cache"});
   const bool by_state = args.has("state");
   const bool by_file = args.has("states");

@@ -44,15 +44,15 @@ void describeContacts(const CommandLine& args, const HandModel& hand, nlohmann::
 }  // namespace
 
 nlohmann::json runInfo(const CommandLine& args) {
-  args.accept({"hand", "object", "scale", "contacts", "write-contacts"});
+  args.accept(withHandFileOptions({"hand", "object", "scale", "contacts", "write-contacts"}));
   const auto resources = io::ResourceLocator::fromEnvironment();
   nlohmann::json result;
   if (!args.has("hand") && !args.has("object"))
     throw UsageError{"'info' needs --hand and/or --object"};
   if ((args.has("contacts") || args.has("write-contacts")) && !args.has("hand"))
     throw UsageError{"--contacts and --write-contacts need --hand"};
-  if (const auto hand = args.get("hand")) {
-    const HandModel model = io::loadHand(resources.hand(*hand));
+  if (args.has("hand")) {
+    const HandModel model = loadHandArg(args, resources);
     result["hand"] = handSummary(model);
     describeContacts(args, model, result["hand"]);
   }

@@ -35,7 +35,7 @@ class ProgressPrinter final : public PlanObserver {
 nlohmann::json runPlan(const CommandLine& args) {
   std::set<std::string> accepted = planOptionNames();
   accepted.insert({"hand", "object", "scale", "out", "contacts"});
-  args.accept(accepted, {"no-cache"});
+  args.accept(withHandFileOptions(accepted), {"no-cache"});
   const PlanRequest request = planRequestFromArgs(args);
   const auto problem = loadProblem(args);
   SearchSpace space = problem->space();

@@ -23,10 +23,38 @@ std::optional<ContactMode> contactModeArg(const CommandLine& args) {
   }
 }
 
+std::set<std::string> handFileOptionNames() {
+  return {"package-path", "hand-root", "approach-direction"};
+}
+
+std::set<std::string> withHandFileOptions(std::set<std::string> accepted) {
+  for (const std::string& name : handFileOptionNames()) accepted.insert(name);
+  return accepted;
+}
+
+HandModel loadHandArg(const CommandLine& args, const io::ResourceLocator& resources) {
+  io::UrdfLoadOptions urdf;
+  if (const auto paths = args.get("package-path")) {
+    std::stringstream list(*paths);
+    for (std::string folder; std::getline(list, folder, ':');)
+      if (!folder.empty()) urdf.package_paths.emplace_back(folder);
+  }
+  if (const auto root = args.get("hand-root")) urdf.hand_root = *root;
+  if (const auto approach = args.numbers("approach-direction")) {
+    if (approach->size() != 3)
+      throw UsageError{
+          "--approach-direction needs three numbers, the direction x y z in the palm frame"};
+    urdf.approach_direction = Eigen::Vector3d((*approach)[0], (*approach)[1], (*approach)[2]);
+    if (!urdf.approach_direction->allFinite() || urdf.approach_direction->norm() < 1e-9)
+      throw UsageError{"--approach-direction must be a finite, non-zero direction"};
+  }
+  return io::loadHand(resources.hand(args.required("hand")), FrictionTable{}, urdf);
+}
+
 std::unique_ptr<GraspProblem> loadProblem(const CommandLine& args) {
   const auto start = std::chrono::steady_clock::now();
   const auto resources = io::ResourceLocator::fromEnvironment();
-  HandModel hand = io::loadHand(resources.hand(args.required("hand")));
+  HandModel hand = loadHandArg(args, resources);
   io::ObjectLoadOptions options;
   if (const auto scale = args.number("scale")) options.bare_mesh_scale = *scale;
   ObjectModel object = io::loadObject(resources.object(args.required("object")), options);

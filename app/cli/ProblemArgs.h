@@ -4,9 +4,12 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <set>
+#include <string>
 
 #include "app/cli/CommandLine.h"
 #include "core/evaluation/GraspProblem.h"
+#include "core/io/ResourceLocator.h"
 #include "core/planners/PlanJson.h"
 
 namespace evograsp::cli {
@@ -16,7 +19,17 @@ namespace evograsp::cli {
 // unless the flag --no-cache is given; commands calling this accept that flag.
 // --contacts preset|live|auto picks the contact energy's contacts (absent: preset when the hand
 // has virtual contacts, otherwise live); commands calling this accept that option.
+// --hand-root, --package-path and --approach-direction are read as loadHandArg reads them.
 std::unique_ptr<GraspProblem> loadProblem(const CommandLine& args);
+
+// The options of hand files that do not say everything (URDF): --package-path DIR[:DIR...]
+// (`package://` resolves there, then in ROS_PACKAGE_PATH), --hand-root LINK and
+// --approach-direction "x y z" (in the palm frame). Commands loading a hand accept them.
+std::set<std::string> handFileOptionNames();
+// `accepted` with the names above added.
+std::set<std::string> withHandFileOptions(std::set<std::string> accepted);
+// The hand --hand names (a built-in name or a file), read with those options.
+HandModel loadHandArg(const CommandLine& args, const io::ResourceLocator& resources);
 
 // The --contacts value, nullopt when absent (the hand's default then applies). A bare
 // --contacts (energy's flag listing the terms) is not a mode. UsageError for other values.

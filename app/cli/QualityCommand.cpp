@@ -33,9 +33,9 @@ nlohmann::json qualityJson(const GraspProblem& problem, const StatePlacement& p,
 }  // namespace
 
 nlohmann::json runQuality(const CommandLine& args) {
-  args.accept(
-      {"hand", "object", "scale", "pose", "dofs", "state", "states", "approach-mm", "contacts"},
-      {"no-approach", "no-close", "point-contacts", "no-cache"});
+  args.accept(withHandFileOptions({"hand", "object", "scale", "pose", "dofs", "state", "states",
+                                   "approach-mm", "contacts"}),
+              {"no-approach", "no-close", "point-contacts", "no-cache"});
   const bool by_file = args.has("states");
   if (by_file && (args.has("state") || args.has("pose") || args.has("dofs")))
     throw UsageError{"'quality' takes --states FILE or one placement, not both"};

@@ -109,8 +109,8 @@ void lookAtHand(const Eigen::Vector3d& object_centre, const Eigen::Vector3d& han
 }  // namespace
 
 nlohmann::json runRender(const CommandLine& args) {
-  args.accept({"hand", "object", "scale", "pose", "dofs", "state", "session", "out", "size",
-               "label", "contacts"},
+  args.accept(withHandFileOptions({"hand", "object", "scale", "pose", "dofs", "state", "session",
+                                   "out", "size", "label", "contacts"}),
               {"virtual-contacts", "no-cache"});
   const int sources =
       int(args.has("pose") || args.has("dofs")) + int(args.has("state")) + int(args.has("session"));

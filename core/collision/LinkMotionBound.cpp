@@ -23,7 +23,7 @@ void linkMotionBounds(const HandModel& hand, const HandState& reference,
     for (int i = 0; i < count; ++i) {
       const int j = chain.first_joint + i;
       const Joint& joint = hand.joints[static_cast<std::size_t>(j)];
-      before[i] = X;
+      before[i] = X * joint.X_pre;  // its z axis is the joint's axis
       X = X * jointTransform(joint, reference.joint_values[j]);
       const double q = reference.dof_values[joint.dof];
       reach[i] =

@@ -52,7 +52,7 @@ SelfCollisionCells::SelfCollisionCells(const HandModel& hand, const SearchSpace&
       double arm = extent;
       for (int k = i; k < chain.joint_count; ++k) {
         const Joint& next = hand.joints[static_cast<std::size_t>(chain.first_joint + k)];
-        arm += std::hypot(next.a, next.d);
+        arm += std::hypot(next.a, next.d) + next.X_pre.translation().norm();
       }
       const double per_unit = joint.type == JointType::Prismatic ? 1.0 : arm;
       dof_lever_[static_cast<std::size_t>(joint.dof)] += std::abs(joint.ratio) * per_unit;

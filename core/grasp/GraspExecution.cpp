@@ -79,8 +79,9 @@ void jointFrames(const HandModel& hand, const Eigen::VectorXd& q,
   for (const Chain& chain : hand.chains) {
     Eigen::Isometry3d X = chain.X_HB;
     for (int j = chain.first_joint; j < chain.first_joint + chain.joint_count; ++j) {
-      before[static_cast<std::size_t>(j)] = X;
-      X = X * jointTransform(hand.joints[static_cast<std::size_t>(j)], q[j]);
+      const Joint& joint = hand.joints[static_cast<std::size_t>(j)];
+      before[static_cast<std::size_t>(j)] = X * joint.X_pre;
+      X = X * jointTransform(joint, q[j]);
     }
   }
 }

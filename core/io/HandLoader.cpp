@@ -3,6 +3,7 @@
 #include <tinyxml2.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -12,6 +13,7 @@
 #include "core/io/DofExpression.h"
 #include "core/io/EigenGraspLoader.h"
 #include "core/io/FileNameFallback.h"
+#include "core/io/UrdfLoader.h"
 #include "core/io/VirtualContactLoader.h"
 #include "core/io/XmlDocument.h"
 #include "core/kinematics/HandState.h"
@@ -215,19 +217,12 @@ class HandReader {
   }
 
   void computeDofRanges(const tinyxml2::XMLElement& root) {
+    for (std::size_t i = 0; i < hand_.dofs.size(); ++i)
+      if (hand_.dofs[i].joints.empty())
+        doc_.fail(*dof_elements_[i], "DOF " + std::to_string(i) + " drives no joint");
+    intersectJointLimits(hand_);
     for (std::size_t i = 0; i < hand_.dofs.size(); ++i) {
       Dof& dof = hand_.dofs[i];
-      if (dof.joints.empty())
-        doc_.fail(*dof_elements_[i], "DOF " + std::to_string(i) + " drives no joint");
-      dof.min = -INFINITY;
-      dof.max = INFINITY;
-      for (int ji : dof.joints) {
-        const Joint& j = hand_.joints[static_cast<std::size_t>(ji)];
-        double lo = j.min / j.ratio, hi = j.max / j.ratio;
-        if (j.ratio < 0) std::swap(lo, hi);
-        dof.min = std::max(dof.min, lo);
-        dof.max = std::min(dof.max, hi);
-      }
       if (!std::isfinite(dof.min) || !std::isfinite(dof.max))
         doc_.fail(*dof_elements_[i], "the range of DOF " + std::to_string(i) +
                                          " is not finite (joint limits divided by the ratio)");
@@ -278,8 +273,12 @@ class HandReader {
 };
 }  // namespace
 
-HandModel loadHand(const std::filesystem::path& robot_xml, const FrictionTable& friction) {
-  return HandReader(robot_xml, friction).read();
+HandModel loadHand(const std::filesystem::path& file, const FrictionTable& friction,
+                   const UrdfLoadOptions& urdf) {
+  std::string extension = file.extension().string();
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (extension == ".urdf") return loadUrdfHand(file, urdf, friction);
+  return HandReader(file, friction).read();
 }
 
 }  // namespace evograsp::io

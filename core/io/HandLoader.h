@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "core/io/UrdfLoader.h"
 #include "core/model/HandModel.h"
 #include "core/model/Material.h"
 
@@ -9,8 +10,9 @@ namespace evograsp::io {
 
 // Reads a GraspIt! robot XML with everything it references: body files and their meshes
 // (<robotdir>/iv/), the eigengrasp and virtual-contact files (<robotdir>/). Without an
-// eigengrasp file the hand gets GraspIt!'s identity basis. Throws LoadError naming the file
-// and element of the first problem.
-HandModel loadHand(const std::filesystem::path& robot_xml, const FrictionTable& friction = {});
+// eigengrasp file the hand gets GraspIt!'s identity basis. A `.urdf` file goes to
+// loadUrdfHand with `urdf`. Throws LoadError naming the file and element of the first problem.
+HandModel loadHand(const std::filesystem::path& file, const FrictionTable& friction = {},
+                   const UrdfLoadOptions& urdf = {});
 
 }  // namespace evograsp::io

@@ -32,7 +32,7 @@ Eigen::Isometry3d jointTransform(const Joint& joint, double joint_value) {
       st, ct * ca, -ct * sa, joint.a * st,            //
       0, sa, ca, d,                                   //
       0, 0, 0, 1;
-  return A;
+  return joint.X_pre * A;
 }
 
 void forwardKinematics(const HandModel& model, HandState& state) {

@@ -13,8 +13,8 @@ namespace evograsp {
 struct HandState {
   explicit HandState(const HandModel& model);
 
-  Eigen::VectorXd dof_values;    // DOF units (rad or mm)
-  Eigen::VectorXd joint_values;  // joint values (before the DH offset)
+  Eigen::VectorXd dof_values;           // DOF units (rad or mm)
+  Eigen::VectorXd joint_values;         // joint values (before the DH offset)
   std::vector<Eigen::Isometry3d> X_HL;  // pose of each link in the hand frame
 };
 
@@ -22,7 +22,7 @@ struct HandState {
 void computeJointValues(const HandModel& model, const Eigen::Ref<const Eigen::VectorXd>& dof_values,
                         Eigen::Ref<Eigen::VectorXd> joint_values);
 
-// The DH transform of one joint at a joint value (offset added here).
+// The transform of one joint at a joint value (offset added here): X_pre, then the DH motion.
 Eigen::Isometry3d jointTransform(const Joint& joint, double joint_value);
 
 // Fills state.X_HL from state.joint_values.

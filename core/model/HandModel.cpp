@@ -31,7 +31,22 @@ int HandModel::findLink(int chain, int index) const {
   return chain_links[static_cast<std::size_t>(index)];
 }
 
-Eigen::Isometry3d approachFrame(const Eigen::Vector3d& reference, const Eigen::Vector3d& direction) {
+void intersectJointLimits(HandModel& hand) {
+  for (Dof& dof : hand.dofs) {
+    dof.min = -INFINITY;
+    dof.max = INFINITY;
+    for (const int ji : dof.joints) {
+      const Joint& j = hand.joints[static_cast<std::size_t>(ji)];
+      double lo = j.min / j.ratio, hi = j.max / j.ratio;
+      if (j.ratio < 0) std::swap(lo, hi);
+      dof.min = std::max(dof.min, lo);
+      dof.max = std::min(dof.max, hi);
+    }
+  }
+}
+
+Eigen::Isometry3d approachFrame(const Eigen::Vector3d& reference,
+                                const Eigen::Vector3d& direction) {
   const Eigen::Vector3d z = direction.normalized();
   Eigen::Vector3d x = Eigen::Vector3d::UnitX();
   if (std::abs(z.dot(x)) > 0.9) x = Eigen::Vector3d::UnitY();

@@ -30,6 +30,9 @@ struct Joint {
   double alpha = 0.0;   // rad
   double min = 0.0;     // limits on the joint value, rad or mm
   double max = 0.0;
+  // A fixed transform ahead of the DH motion, A = X_pre·Rz(θ)·Tz(d)·Tx(a)·Rx(α): identity for
+  // GraspIt! hands; a URDF joint's origin turned so that its axis is z.
+  Eigen::Isometry3d X_pre = Eigen::Isometry3d::Identity();
 };
 
 enum class DofType { Rigid, Breakaway, Compliant };
@@ -110,6 +113,10 @@ struct HandModel {
   // Index of the link (chain, index-in-chain); chain < 0 means the palm. -1 when absent.
   int findLink(int chain, int index) const;
 };
+
+// Sets each DOF's range to what all its joints' limits allow (limits divided by the ratio); the
+// loaders check the result (finite, not empty) and name the file.
+void intersectJointLimits(HandModel& hand);
 
 // The approach frame as GraspIt! builds it from <approachDirection>: origin at the reference
 // point, z along the direction, x from the world x (or y when nearly parallel), orthonormal.

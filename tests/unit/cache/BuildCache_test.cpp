@@ -11,6 +11,7 @@
 
 #include "core/cache/ByteStream.h"
 #include "core/cache/CachedDistanceField.h"
+#include "core/geometry/PrimitiveMeshes.h"
 #include "core/parallel/ThreadPool.h"
 #include "support/TempDir.h"
 
@@ -21,28 +22,10 @@ namespace fs = std::filesystem;
 
 // A UV sphere of radius 30 mm off the origin: curved, so every grid holds real lists.
 TriangleMesh sphereMesh() {
-  TriangleMesh m;
-  const int rings = 10, segments = 16;
-  const Eigen::Vector3d centre(5, -3, 40);
-  m.vertices.push_back(centre + Eigen::Vector3d(0, 0, 30));
-  for (int r = 1; r < rings; ++r)
-    for (int s = 0; s < segments; ++s) {
-      const double theta = M_PI * r / rings, phi = 2 * M_PI * s / segments;
-      m.vertices.push_back(centre + 30.0 * Eigen::Vector3d(std::sin(theta) * std::cos(phi),
-                                                           std::sin(theta) * std::sin(phi),
-                                                           std::cos(theta)));
-    }
-  m.vertices.push_back(centre + Eigen::Vector3d(0, 0, -30));
-  const int south = static_cast<int>(m.vertices.size()) - 1;
-  const auto at = [&](int r, int s) { return 1 + (r - 1) * segments + (s % segments); };
-  for (int s = 0; s < segments; ++s) {
-    m.triangles.emplace_back(0, at(1, s), at(1, s + 1));
-    m.triangles.emplace_back(south, at(rings - 1, s + 1), at(rings - 1, s));
-    for (int r = 1; r + 1 < rings; ++r) {
-      m.triangles.emplace_back(at(r, s), at(r + 1, s), at(r + 1, s + 1));
-      m.triangles.emplace_back(at(r, s), at(r + 1, s + 1), at(r, s + 1));
-    }
-  }
+  TriangleMesh m = spherePrimitive(30.0, 20);
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(5, -3, 40);
+  transformMesh(m, X);
   return m;
 }
 

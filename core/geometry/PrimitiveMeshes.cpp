@@ -1,0 +1,84 @@
+#include "core/geometry/PrimitiveMeshes.h"
+
+#include <cmath>
+
+#include "core/Errors.h"
+
+namespace evograsp {
+
+namespace {
+
+void requirePositive(double x, const char* what) {
+  if (!(x > 0) || !std::isfinite(x))
+    throw InvalidArgument(std::string("primitive shape: ") + what + " must be positive and finite");
+}
+
+}  // namespace
+
+TriangleMesh boxPrimitive(const Eigen::Vector3d& size) {
+  for (int k = 0; k < 3; ++k) requirePositive(size[k], "a box side");
+  TriangleMesh m;
+  const Eigen::Vector3d h = 0.5 * size;
+  for (int i = 0; i < 8; ++i)
+    m.vertices.emplace_back(i & 1 ? h.x() : -h.x(), i & 2 ? h.y() : -h.y(), i & 4 ? h.z() : -h.z());
+  // Two triangles per face, counter-clockwise seen from outside.
+  const int faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                           {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  for (const auto& f : faces) {
+    m.triangles.emplace_back(f[0], f[1], f[2]);
+    m.triangles.emplace_back(f[0], f[2], f[3]);
+  }
+  return m;
+}
+
+TriangleMesh cylinderPrimitive(double radius, double length, int segments) {
+  requirePositive(radius, "a cylinder radius");
+  requirePositive(length, "a cylinder length");
+  if (segments < 3) throw InvalidArgument("primitive shape: a cylinder needs 3 or more segments");
+  TriangleMesh m;
+  const double h = 0.5 * length;
+  for (int i = 0; i < segments; ++i) {
+    const double a = 2.0 * M_PI * i / segments;
+    m.vertices.emplace_back(radius * std::cos(a), radius * std::sin(a), -h);
+    m.vertices.emplace_back(radius * std::cos(a), radius * std::sin(a), h);
+  }
+  const int bottom = static_cast<int>(m.vertices.size());
+  m.vertices.emplace_back(0, 0, -h);
+  m.vertices.emplace_back(0, 0, h);
+  for (int i = 0; i < segments; ++i) {
+    const int a = 2 * i, b = 2 * ((i + 1) % segments);
+    m.triangles.emplace_back(a, b, b + 1);
+    m.triangles.emplace_back(a, b + 1, a + 1);
+    m.triangles.emplace_back(bottom, b, a);
+    m.triangles.emplace_back(bottom + 1, a + 1, b + 1);
+  }
+  return m;
+}
+
+TriangleMesh spherePrimitive(double radius, int segments) {
+  requirePositive(radius, "a sphere radius");
+  if (segments < 4) throw InvalidArgument("primitive shape: a sphere needs 4 or more segments");
+  const int rings = segments / 2;
+  TriangleMesh m;
+  m.vertices.emplace_back(0, 0, radius);
+  for (int r = 1; r < rings; ++r)
+    for (int s = 0; s < segments; ++s) {
+      const double theta = M_PI * r / rings, phi = 2.0 * M_PI * s / segments;
+      m.vertices.emplace_back(radius * std::sin(theta) * std::cos(phi),
+                              radius * std::sin(theta) * std::sin(phi), radius * std::cos(theta));
+    }
+  m.vertices.emplace_back(0, 0, -radius);
+  const int south = static_cast<int>(m.vertices.size()) - 1;
+  const auto at = [&](int r, int s) { return 1 + (r - 1) * segments + (s % segments); };
+  for (int s = 0; s < segments; ++s) {
+    m.triangles.emplace_back(0, at(1, s), at(1, s + 1));
+    m.triangles.emplace_back(south, at(rings - 1, s + 1), at(rings - 1, s));
+    for (int r = 1; r + 1 < rings; ++r) {
+      m.triangles.emplace_back(at(r, s), at(r + 1, s), at(r + 1, s + 1));
+      m.triangles.emplace_back(at(r, s), at(r + 1, s + 1), at(r, s + 1));
+    }
+  }
+  return m;
+}
+
+}  // namespace evograsp

@@ -1,0 +1,32 @@
+#pragma once
+
+// A parallel gripper written as URDF for the tests: a 160 mm palm with two box fingers 130 mm
+// apart at its ends, each sliding 50 mm toward the middle, the right one a mimic of the left.
+namespace evograsp::test {
+
+inline const char* const kParallelGripperUrdf = R"(<?xml version="1.0"?>
+<robot name="test_gripper">
+  <link name="base">
+    <collision><geometry><box size="0.16 0.03 0.02"/></geometry></collision>
+  </link>
+  <link name="left_finger">
+    <collision><origin xyz="0 0 0.05"/><geometry><box size="0.01 0.03 0.08"/></geometry></collision>
+  </link>
+  <link name="right_finger">
+    <collision><origin xyz="0 0 0.05"/><geometry><box size="0.01 0.03 0.08"/></geometry></collision>
+  </link>
+  <joint name="left" type="prismatic">
+    <parent link="base"/><child link="left_finger"/>
+    <origin xyz="-0.065 0 0"/><axis xyz="1 0 0"/>
+    <limit lower="0" upper="0.05" effort="20" velocity="0.1"/>
+  </joint>
+  <joint name="right" type="prismatic">
+    <parent link="base"/><child link="right_finger"/>
+    <origin xyz="0.065 0 0"/><axis xyz="-1 0 0"/>
+    <limit lower="0" upper="0.05" effort="20" velocity="0.1"/>
+    <mimic joint="left" multiplier="1" offset="0"/>
+  </joint>
+</robot>
+)";
+
+}  // namespace evograsp::test

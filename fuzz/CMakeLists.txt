@@ -15,6 +15,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Coin REQUIRED)
 find_package(assimp REQUIRED)
 find_package(tinyxml2 REQUIRED)
+find_package(urdfdom REQUIRED)
 
 get_filename_component(EVOGRASP_ROOT "${CMAKE_CURRENT_SOURCE_DIR}/.." ABSOLUTE)
 set(sanitizers -fsanitize=address,undefined -fno-sanitize-recover=undefined
@@ -24,14 +25,16 @@ set(sanitizers -fsanitize=address,undefined -fno-sanitize-recover=undefined
 file(GLOB loader_sources CONFIGURE_DEPENDS
      "${EVOGRASP_ROOT}/core/io/*.cpp" "${EVOGRASP_ROOT}/core/model/*.cpp")
 add_library(evograsp_loaders STATIC ${loader_sources}
-            "${EVOGRASP_ROOT}/core/geometry/TriangleMesh.cpp")
+            "${EVOGRASP_ROOT}/core/geometry/TriangleMesh.cpp"
+            "${EVOGRASP_ROOT}/core/geometry/PrimitiveMeshes.cpp")
 target_include_directories(evograsp_loaders PUBLIC "${EVOGRASP_ROOT}")
 target_compile_options(evograsp_loaders PRIVATE ${sanitizers} -fsanitize=fuzzer-no-link
                        -Wall -Wextra -Wpedantic -Wshadow)
 target_compile_definitions(evograsp_loaders PRIVATE
   EVOGRASP_SOURCE_RESOURCE_DIR="${EVOGRASP_ROOT}/resources")
 target_link_libraries(evograsp_loaders PUBLIC Eigen3::Eigen Coin::Coin assimp::assimp
-                      tinyxml2::tinyxml2)
+                      tinyxml2::tinyxml2 ${urdfdom_LIBRARIES})
+target_include_directories(evograsp_loaders SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
 
 function(evograsp_fuzz_target name source)
   add_executable(${name} ${source})
@@ -46,6 +49,7 @@ evograsp_fuzz_target(fuzz_hand_xml hand_xml_fuzz.cpp)
 evograsp_fuzz_target(fuzz_object_xml object_xml_fuzz.cpp)
 evograsp_fuzz_target(fuzz_eigengrasp_xml eigengrasp_xml_fuzz.cpp)
 evograsp_fuzz_target(fuzz_virtual_contact_xml virtual_contact_xml_fuzz.cpp)
+evograsp_fuzz_target(fuzz_urdf urdf_fuzz.cpp)
 foreach(format off ply stl obj iv)
   evograsp_fuzz_target(fuzz_mesh_${format} mesh_fuzz.cpp EVOGRASP_FUZZ_MESH_EXTENSION=".${format}")
 endforeach()

@@ -12,7 +12,7 @@ root=$(pwd)
 seconds=${1:-60}
 shift $(( $# > 0 ? 1 : 0 ))
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(hand_xml object_xml eigengrasp_xml virtual_contact_xml
+[ ${#targets[@]} -gt 0 ] || targets=(hand_xml object_xml eigengrasp_xml virtual_contact_xml urdf
                                      mesh_off mesh_ply mesh_stl mesh_obj mesh_iv)
 build=${EVOGRASP_FUZZ_BUILD:-build-fuzz}
 [[ "$build" = /* ]] || build="$root/$build"
@@ -34,6 +34,7 @@ seed hand_xml resources/hands/*/*.xml
 seed object_xml resources/objects/*.xml resources/hands/*/iv/palm.xml
 seed eigengrasp_xml resources/hands/*/eigen/*.xml
 seed virtual_contact_xml resources/hands/barrett/virtual/contacts.xml
+seed urdf
 seed mesh_off resources/objects/box.off resources/objects/tapered_box.off
 seed mesh_ply
 seed mesh_stl

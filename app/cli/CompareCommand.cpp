@@ -13,6 +13,7 @@
 #include "app/cli/CompareRun.h"
 #include "app/cli/CompareSummary.h"
 #include "app/cli/PlanArgs.h"
+#include "app/cli/ProblemArgs.h"
 #include "app/cli/SharedProblems.h"
 #include "app/cli/SlotScheduler.h"
 #include "app/cli/StopOnSignals.h"
@@ -78,7 +79,8 @@ nlohmann::json runCompare(const CommandLine& args) {
   for (const RunSpec& s : specs) ++runs_per_pair[s.pair];
   const BuildCache cache(
       args.flag("no-cache") ? std::filesystem::path() : BuildCache::defaultDirectory(), &std::cerr);
-  SharedProblems problems(pairs, load, args.get("range"), runs_per_pair, &cache);
+  SharedProblems problems(pairs, load, args.get("range"), runs_per_pair, &cache,
+                          contactModeArg(args));
   CompareLog log(options.out_dir / "runs.jsonl", specs.size(), pairs);
   std::cerr << "compare: " << pairs.size() << " pairs x " << options.planners.size()
             << " planners x " << options.seeds.size() << " seeds = " << specs.size()

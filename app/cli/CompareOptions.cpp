@@ -61,7 +61,7 @@ std::vector<std::string> parsePlanners(const std::string& text) {
 
 std::set<std::string> compareOptionNames() {
   return {"planners", "pairs",   "seeds",     "threads", "jobs",
-          "cores",    "out-dir", "plot-size", "scale"};
+          "cores",    "out-dir", "plot-size", "scale",   "contacts"};
 }
 
 std::vector<std::uint64_t> parseSeeds(const std::string& text) {

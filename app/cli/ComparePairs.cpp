@@ -142,7 +142,8 @@ std::vector<ModelPair> comparePairs(const std::string& spec, const io::ResourceL
 
 std::unique_ptr<GraspProblem> loadPairProblem(const ModelPair& pair,
                                               const io::ObjectLoadOptions& options,
-                                              const BuildCache* cache) {
+                                              const BuildCache* cache,
+                                              std::optional<ContactMode> contacts) {
   const auto start = std::chrono::steady_clock::now();
   HandModel hand = io::loadHand(pair.hand_file);
   ObjectModel object = io::loadObject(pair.object_file, options);
@@ -152,6 +153,7 @@ std::unique_ptr<GraspProblem> loadPairProblem(const ModelPair& pair,
   for (const auto& w : object.warnings) message << "warning: " << pair.object << ": " << w << "\n";
   GraspProblemOptions problem_options;
   problem_options.cache = cache;
+  problem_options.contacts = contacts;
   auto problem =
       std::make_unique<GraspProblem>(std::move(hand), std::move(object), problem_options);
   const double seconds =

@@ -2,9 +2,11 @@
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "core/energy/ContactMode.h"
 #include "core/evaluation/GraspProblem.h"
 #include "core/io/ObjectLoader.h"
 #include "core/io/ResourceLocator.h"
@@ -36,8 +38,10 @@ std::filesystem::path graspitModelsDir();
 
 // Reads both models and builds the problem (a fraction of a second to seconds); warnings and the
 // time taken go to stderr. The object's distance field comes from `cache` when given.
+// `contacts`: the contact mode (absent: the hand's default).
 std::unique_ptr<GraspProblem> loadPairProblem(const ModelPair& pair,
                                               const io::ObjectLoadOptions& options,
-                                              const BuildCache* cache = nullptr);
+                                              const BuildCache* cache = nullptr,
+                                              std::optional<ContactMode> contacts = {});
 
 }  // namespace evograsp::cli

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/energy/ContactMode.h"
 #include "core/planners/Planning.h"
 
 namespace evograsp::cli {
@@ -33,6 +34,7 @@ RunRow runComparisonRun(const RunSpec& spec, const SharedProblems::Loaded& pair,
     row.error = pair.error;
     return row;
   }
+  row.contact_mode = contactModeName(pair.problem->contactMode());
   PlanRequest request = base;
   request.planner = spec.planner;
   request.seed = spec.seed;
@@ -64,6 +66,8 @@ nlohmann::json runRowJson(const RunRow& row, const ModelPair& pair) {
           {"planner", row.spec.planner},
           {"seed", row.spec.seed},
           {"threads", row.spec.threads},
+          {"contact_mode",
+           row.contact_mode.empty() ? nlohmann::json(nullptr) : nlohmann::json(row.contact_mode)},
           {"best_energy", row.best_energy ? nlohmann::json(*row.best_energy) : nullptr},
           {"evaluations", orNull(row.evaluations)},
           {"illegal_repeats", orNull(row.illegal_repeats)},

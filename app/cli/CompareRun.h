@@ -28,13 +28,14 @@ struct RunRow {
   bool measured = false;              // the plan returned (it may still have been cut short)
   std::optional<double> best_energy;  // none when no legal state was found
   long evaluations = 0;
-  long illegal_repeats = 0;  // colliding states evaluated besides, the rest of the cost
+  long illegal_repeats = 0;    // colliding states evaluated besides, the rest of the cost
   double seconds = 0.0;        // search and final stage
   double final_seconds = 0.0;  // of which the final stage
   int final_grasps = 0;
   int force_closure_final = 0;  // final grasps in force closure
   std::string stop_reason;
-  std::string error;  // empty for a run that finished
+  std::string contact_mode;  // of the pair's problem; empty when it failed to load
+  std::string error;         // empty for a run that finished
   PerformanceCurves curves;
   std::vector<TimePoint> time_curve;
 

@@ -6,11 +6,13 @@ namespace evograsp::cli {
 
 SharedProblems::SharedProblems(std::vector<ModelPair> pairs, io::ObjectLoadOptions options,
                                std::optional<std::string> ranges,
-                               const std::vector<int>& runs_per_pair, const BuildCache* cache)
+                               const std::vector<int>& runs_per_pair, const BuildCache* cache,
+                               std::optional<ContactMode> contacts)
     : pairs_(std::move(pairs)),
       options_(std::move(options)),
       ranges_(std::move(ranges)),
-      cache_(cache) {
+      cache_(cache),
+      contacts_(contacts) {
   for (std::size_t i = 0; i < pairs_.size(); ++i) {
     slots_.push_back(std::make_unique<Slot>());
     slots_.back()->remaining = i < runs_per_pair.size() ? runs_per_pair[i] : 0;
@@ -20,7 +22,7 @@ SharedProblems::SharedProblems(std::vector<ModelPair> pairs, io::ObjectLoadOptio
 std::shared_ptr<const SharedProblems::Loaded> SharedProblems::load(const ModelPair& pair) const {
   auto loaded = std::make_shared<Loaded>();
   try {
-    auto problem = loadPairProblem(pair, options_, cache_);
+    auto problem = loadPairProblem(pair, options_, cache_, contacts_);
     SearchSpace space = problem->space();
     if (ranges_) applyRanges(*ranges_, space);
     loaded->space = std::move(space);

@@ -26,7 +26,7 @@ class SharedProblems {
   // `cache` (may be null) serves every load and must outlive this.
   SharedProblems(std::vector<ModelPair> pairs, io::ObjectLoadOptions options,
                  std::optional<std::string> ranges, const std::vector<int>& runs_per_pair,
-                 const BuildCache* cache = nullptr);
+                 const BuildCache* cache = nullptr, std::optional<ContactMode> contacts = {});
 
   const std::vector<ModelPair>& pairs() const { return pairs_; }
   // The pair's problem, loading it on first use; a failed load is kept and returned to every run.
@@ -47,6 +47,7 @@ class SharedProblems {
   io::ObjectLoadOptions options_;
   std::optional<std::string> ranges_;
   const BuildCache* cache_;
+  std::optional<ContactMode> contacts_;
   std::vector<std::unique_ptr<Slot>> slots_;
 };
 

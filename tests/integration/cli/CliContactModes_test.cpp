@@ -131,6 +131,24 @@ TEST(CliContactModes, HandWithoutContactsPlansLiveAndRefusesPreset) {
   EXPECT_GT(j["evaluations"].get<long>(), 300);
 }
 
+TEST(CliContactModes, CompareRunsEachPairInTheModeAsked) {
+  const test::TempDir dir;
+  const auto pairs = dir.path() / "pairs.txt";
+  std::ofstream(pairs) << "barrett glass\n";
+  for (const std::string mode : {"", "auto"}) {
+    const auto out = dir.path() / ("out" + mode);
+    const auto r = runCommand(cli("compare --pairs " + pairs.string() +
+                                  " --planners random --evaluations 300 --final-grasps 0"
+                                  " --seeds 1 --out-dir " +
+                                  out.string() + (mode.empty() ? "" : " --contacts " + mode)));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    std::ifstream runs(out / "runs.jsonl");
+    std::string line;
+    ASSERT_TRUE(std::getline(runs, line));
+    EXPECT_EQ(nlohmann::json::parse(line)["contact_mode"], mode.empty() ? "preset" : mode);
+  }
+}
+
 TEST(CliContactModes, UnknownModeIsAUsageError) {
   const auto r = runCommand(
       cli("energy --hand barrett --object glass" + kPlacement + " --contacts sometimes"));

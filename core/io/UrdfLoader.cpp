@@ -1,6 +1,7 @@
 #include "core/io/UrdfLoader.h"
 
 #include <console_bridge/console.h>
+#include <tinyxml2.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <cmath>
@@ -32,11 +33,49 @@ class CollectingHandler : public console_bridge::OutputHandler {
   std::string messages;
 };
 
+// The tree's shape, checked before urdfdom sees it: urdfdom links parents and children through
+// shared pointers before it checks the tree, so a link with two parents or a loop of joints
+// leaks the whole model (found by fuzz_urdf), and its message names neither joint.
+void checkJointTree(const std::string& text, const std::filesystem::path& file) {
+  tinyxml2::XMLDocument doc;
+  if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS)
+    throw LoadError(file.string(), "",
+                    "not well-formed XML (line " + std::to_string(doc.ErrorLineNum()) + ")");
+  const tinyxml2::XMLElement* robot = doc.FirstChildElement("robot");
+  if (!robot) throw LoadError(file.string(), "", "no <robot> element");
+  std::map<std::string, std::pair<std::string, std::string>> parent_of;  // child: joint, parent
+  for (const auto* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
+    const auto* parent = j->FirstChildElement("parent");
+    const auto* child = j->FirstChildElement("child");
+    if (!parent || !child || !parent->Attribute("link") || !child->Attribute("link")) continue;
+    const std::string name = j->Attribute("name") ? j->Attribute("name") : "";
+    const std::string element =
+        "joint '" + name + "' (line " + std::to_string(j->GetLineNum()) + ")";
+    const std::string child_link = child->Attribute("link");
+    const auto [known, fresh] =
+        parent_of.emplace(child_link, std::pair(name, parent->Attribute("link")));
+    if (!fresh)
+      throw LoadError(file.string(), element,
+                      "link '" + child_link + "' already has a parent, through joint '" +
+                          known->second.first + "': a URDF is a tree");
+  }
+  for (const auto& entry : parent_of) {
+    std::string link = entry.first;
+    for (std::size_t steps = 0; parent_of.count(link); ++steps) {
+      if (steps > parent_of.size())
+        throw LoadError(file.string(), "joint '" + entry.second.first + "'",
+                        "the joints form a loop through link '" + entry.first + "'");
+      link = parent_of.at(link).second;
+    }
+  }
+}
+
 urdf::ModelInterfaceSharedPtr parseUrdf(const std::filesystem::path& file) {
   std::ifstream in(file);
   if (!in) throw LoadError(file.string(), "", "cannot open the file");
   std::stringstream text;
   text << in.rdbuf();
+  checkJointTree(text.str(), file);
   static std::mutex parse_mutex;
   const std::lock_guard<std::mutex> lock(parse_mutex);
   CollectingHandler handler;

@@ -176,8 +176,47 @@ TEST_F(Urdf, BadFilesNameTheFileAndTheElement) {
       {"two parents",
        replaced(test::kParallelGripperUrdf, "<child link=\"right_finger\"/>",
                 "<child link=\"left_finger\"/>"),
-       "gripper.urdf"},
-      {"not XML", "<robot name=", "not a valid URDF"},
+       "already has a parent, through joint 'left'"},
+      {"not XML", "<robot name=", "not well-formed XML (line 1)"},
+      // fuzz_urdf, 10 s: urdfdom parsed this and leaked its whole model (a link with two
+      // parents, in a tag it read leniently); now refused before urdfdom sees it.
+      {"fuzz finding",
+       std::string(
+           "<robot name=\"finger\">\n"
+           "  <link name=\"palm\"><collision><geometry><sphere "
+           "r\272dius=\"0.02\"/></geometry></collision></link>\n"
+           "  <link name=\"a\"><collision><origin xyz=\"0.02 0 0\"/><geometry><cylinder "
+           "radius=\"0.005\" length=\"0.03\"/></geometry></collision></link>\n"
+           "  <link name=\"b\"><collision><geometry><mesh filename=\"box.off\" scale=\"0.001 0.001 "
+           "0.001\"/></geometry></collision></link>\n"
+           "  <link name=\"tip\"><visual><geometry><box size=\"0.01 0.01 "
+           "0.01\"/></geometry></visual></link>\n"
+           "  <joint name=\"j1\" type=\"revolute\"><parent link=\"palm\"/><child link=\"a\"/>\n"
+           "    <origin xyz=\"0.03 0.01 -0.02\" rpy=\"0.3 -0.2 0.5\"/><axis xyz=\"0 1 1\"/>\n"
+           "    <limit lower=\"-1\" upper=\"1.5\" effort=\"1\" velocity=\"1\"/></joint>\n"
+           "  <joint name=\"j2\" type=\"continuous\"><parent link=\"a\"/><child link=\"b\"/>\n"
+           "    <origin xyz=\"0.04 0 0.005\"/><axis xyz=\"1 0 0\"/>\n"
+           "    <mimic joint=\"j1\" multiplier=\"-0.5\" offset=\"0.25\"/></joint>\n"
+           "  <joint name=\"t\" type=\"fixed\"><parent link=\"b\"/>< link=\"palm\"/><child "
+           "link=\"a\"/>\n"
+           "    .01\"/></joint>\n"
+           "</robot>\n"
+           "",
+           979),
+       "not well-formed XML (line 12)"},
+      {"a loop",
+       replaced(test::kParallelGripperUrdf, "</robot>",
+                "<link name=\"x\"/><link name=\"y\"/>"
+                "<joint name=\"xy\" type=\"fixed\"><parent link=\"x\"/><child link=\"y\"/></joint>"
+                "<joint name=\"yx\" type=\"fixed\"><parent link=\"y\"/><child link=\"x\"/></joint>"
+                "</robot>"),
+       "loop"},
+      {"no limit",
+       replaced(test::kParallelGripperUrdf,
+                "<limit lower=\"0\" upper=\"0.05\" effort=\"20\" velocity=\"0.1\"/>\n  </joint>\n  "
+                "<joint name=\"right\"",
+                "</joint>\n  <joint name=\"right\""),
+       "Joint [left]"},
   };
   for (const Case& c : cases) {
     const std::string error = errorOf(c.text);

@@ -10,8 +10,6 @@ namespace evograsp::io {
 
 namespace {
 
-constexpr double kMetreToMm = 1000.0;
-
 [[noreturn]] void fail(const std::filesystem::path& urdf, const std::string& link,
                        const std::string& message) {
   throw LoadError(urdf.string(), "link '" + link + "'", message);
@@ -22,7 +20,7 @@ double positive(double metres, const std::filesystem::path& urdf, const std::str
   if (!(metres > 0) || !std::isfinite(metres))
     fail(urdf, link,
          std::string(what) + " must be positive and finite, got " + std::to_string(metres));
-  return metres * kMetreToMm;
+  return metres * kUrdfMetreToMm;
 }
 
 TriangleMesh geometryMesh(const urdf::Geometry& geometry, const std::filesystem::path& urdf,
@@ -53,7 +51,8 @@ TriangleMesh geometryMesh(const urdf::Geometry& geometry, const std::filesystem:
       } catch (const LoadError& e) {
         fail(urdf, link, std::string("mesh: ") + e.what());
       }
-      const Eigen::Vector3d scale = Eigen::Vector3d(m.scale.x, m.scale.y, m.scale.z) * kMetreToMm;
+      const Eigen::Vector3d scale =
+          Eigen::Vector3d(m.scale.x, m.scale.y, m.scale.z) * kUrdfMetreToMm;
       if (!scale.allFinite() || (scale.array() == 0).any())
         fail(urdf, link, "mesh scale must be finite and non-zero");
       for (auto& v : mesh.vertices) v = v.cwiseProduct(scale);
@@ -73,7 +72,8 @@ Eigen::Isometry3d urdfPoseMm(const urdf::Pose& pose) {
   pose.rotation.getQuaternion(x, y, z, w);
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.linear() = Eigen::Quaterniond(w, x, y, z).normalized().toRotationMatrix();
-  X.translation() = kMetreToMm * Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
+  X.translation() =
+      kUrdfMetreToMm * Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
   return X;
 }
 
@@ -108,20 +108,20 @@ std::filesystem::path resolveUrdfMesh(const std::string& uri, const std::filesys
 TriangleMesh urdfLinkGeometry(const urdf::Link& link, const std::filesystem::path& urdf,
                               const std::vector<std::filesystem::path>& package_paths,
                               std::vector<std::string>& warnings) {
-  TriangleMesh out;
-  for (const auto& collision : link.collision_array) {
-    if (!collision || !collision->geometry) continue;
-    TriangleMesh part = geometryMesh(*collision->geometry, urdf, link.name, package_paths);
-    transformMesh(part, urdfPoseMm(collision->origin));
-    appendMesh(out, part);
-  }
+  // Collision and visual elements both carry a geometry and its origin.
+  const auto merged = [&](const auto& elements) {
+    TriangleMesh out;
+    for (const auto& element : elements) {
+      if (!element || !element->geometry) continue;
+      TriangleMesh part = geometryMesh(*element->geometry, urdf, link.name, package_paths);
+      transformMesh(part, urdfPoseMm(element->origin));
+      appendMesh(out, part);
+    }
+    return out;
+  };
+  TriangleMesh out = merged(link.collision_array);
   if (!out.empty() || link.visual_array.empty()) return out;
-  for (const auto& visual : link.visual_array) {
-    if (!visual || !visual->geometry) continue;
-    TriangleMesh part = geometryMesh(*visual->geometry, urdf, link.name, package_paths);
-    transformMesh(part, urdfPoseMm(visual->origin));
-    appendMesh(out, part);
-  }
+  out = merged(link.visual_array);
   if (!out.empty())
     warnings.push_back(urdf.string() + ": link '" + link.name +
                        "' has no collision geometry; its visual geometry is used instead");

@@ -10,6 +10,9 @@
 
 namespace evograsp::io {
 
+// URDF lengths are metres; EvoGrasp's are millimetres.
+inline constexpr double kUrdfMetreToMm = 1000.0;
+
 // `package://NAME/REST` against the folders given (each holding package NAME, or being it),
 // `file://PATH`, or a path relative to the URDF's folder. Throws LoadError naming the URDF, the
 // link and the folders searched when nothing exists there.

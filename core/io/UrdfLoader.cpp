@@ -20,8 +20,6 @@ namespace evograsp::io {
 
 namespace {
 
-constexpr double kMetreToMm = 1000.0;
-
 // urdfdom reports through console_bridge's process-wide handler, not its return value: the
 // messages of one parse are collected here (parses are serialised, as the handler is global).
 class CollectingHandler : public console_bridge::OutputHandler {
@@ -268,7 +266,7 @@ class UrdfReader {
   Joint jointFor(const urdf::Joint& j, const std::string& element, bool revolute) {
     Joint joint;
     joint.type = revolute ? JointType::Revolute : JointType::Prismatic;
-    const double unit = revolute ? 1.0 : kMetreToMm;
+    const double unit = revolute ? 1.0 : kUrdfMetreToMm;
     double lower = -M_PI, upper = M_PI;
     if (j.type != urdf::Joint::CONTINUOUS) {
       if (!j.limits) throw LoadError(file_.string(), element, "a <limit> is required");

@@ -81,7 +81,7 @@ nlohmann::json runEnergy(const CommandLine& args) {
   if (!by_state && !by_file && !(args.has("pose") && args.has("dofs")))
     throw UsageError{"'energy' needs both --pose and --dofs"};
 
-  const auto problem = loadProblem(args);
+  const auto problem = loadProblem(args, FieldFill::OnDemand);
   EvaluationScratch scratch(*problem);
   const bool contacts = args.flag("contacts") || args.flag("contact-terms");
   if (by_file) {

@@ -51,7 +51,7 @@ HandModel loadHandArg(const CommandLine& args, const io::ResourceLocator& resour
   return io::loadHand(resources.hand(args.required("hand")), FrictionTable{}, urdf);
 }
 
-std::unique_ptr<GraspProblem> loadProblem(const CommandLine& args) {
+std::unique_ptr<GraspProblem> loadProblem(const CommandLine& args, FieldFill fill) {
   const auto start = std::chrono::steady_clock::now();
   const auto resources = io::ResourceLocator::fromEnvironment();
   HandModel hand = loadHandArg(args, resources);
@@ -65,6 +65,7 @@ std::unique_ptr<GraspProblem> loadProblem(const CommandLine& args) {
   GraspProblemOptions problem_options;
   problem_options.cache = &cache;
   problem_options.contacts = contactModeArg(args);
+  problem_options.field_fill = fill;
   auto problem =
       std::make_unique<GraspProblem>(std::move(hand), std::move(object), problem_options);
   const double seconds =

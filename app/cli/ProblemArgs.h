@@ -20,7 +20,9 @@ namespace evograsp::cli {
 // --contacts preset|live|auto picks the contact energy's contacts (absent: preset when the hand
 // has virtual contacts, otherwise live); commands calling this accept that option.
 // --hand-root, --package-path and --approach-direction are read as loadHandArg reads them.
-std::unique_ptr<GraspProblem> loadProblem(const CommandLine& args);
+// `fill`: FieldFill::OnDemand for commands that evaluate a few states, which then pay only for
+// the part of the distance field they read.
+std::unique_ptr<GraspProblem> loadProblem(const CommandLine& args, FieldFill fill = FieldFill::Now);
 
 // The options of hand files that do not say everything (URDF): --package-path DIR[:DIR...]
 // (`package://` resolves there, then in ROS_PACKAGE_PATH), --hand-root LINK and

@@ -50,7 +50,7 @@ nlohmann::json runQuality(const CommandLine& args) {
   }
   options.contacts.soft_fingers = !args.flag("point-contacts");
 
-  const auto problem = loadProblem(args);
+  const auto problem = loadProblem(args, FieldFill::OnDemand);
   EvaluationScratch scratch(*problem);
   GraspWrenchSpace wrench_space;
   if (by_file) {

@@ -128,7 +128,7 @@ nlohmann::json runRender(const CommandLine& args) {
   const auto session_file = args.get("session");
   const nlohmann::json session = session_file ? readSession(*session_file) : nlohmann::json();
 
-  const auto problem = loadProblem(args);
+  const auto problem = loadProblem(args, FieldFill::OnDemand);
   const HandModel& hand = problem->hand();
   const SearchSpace& space = problem->space();
   Placement placement;

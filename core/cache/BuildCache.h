@@ -44,7 +44,7 @@ class BuildCache {
  public:
   // Bumped whenever a cached structure, its byte image or the code that builds it changes:
   // files of another version are rebuilt.
-  static constexpr std::uint32_t kFormatVersion = 1;
+  static constexpr std::uint32_t kFormatVersion = 2;
 
   // An empty directory disables the cache (every lookup misses, nothing is written). Notes (a
   // rebuilt damaged file, a failed write) go to `notes` when it is not null.
@@ -73,11 +73,11 @@ class BuildCache {
   std::ostream* notes_;
 };
 
-// `build()` or, when the cache holds a valid image for (kind, key), `decode(data, size)`; a fresh
-// build is stored through `encode`. A decode that throws CacheFormatError counts as a miss.
-template <class T, class Build, class Encode, class Decode>
-T cachedBuild(const BuildCache* cache, const std::string& kind, const ContentHash::Digest& key,
-              Build build, Encode encode, Decode decode) {
+// `decode(data, size)` of the valid image the cache holds for (kind, key), else nullopt. A
+// decode that throws CacheFormatError counts as a miss.
+template <class T, class Decode>
+std::optional<T> cachedLoad(const BuildCache* cache, const std::string& kind,
+                            const ContentHash::Digest& key, Decode decode) {
   if (cache && cache->enabled()) {
     if (auto image = cache->load(kind, key)) {
       try {
@@ -87,6 +87,15 @@ T cachedBuild(const BuildCache* cache, const std::string& kind, const ContentHas
       }
     }
   }
+  return std::nullopt;
+}
+
+// `build()` or, when the cache holds a valid image for (kind, key), `decode(data, size)`; a fresh
+// build is stored through `encode`. A decode that throws CacheFormatError counts as a miss.
+template <class T, class Build, class Encode, class Decode>
+T cachedBuild(const BuildCache* cache, const std::string& kind, const ContentHash::Digest& key,
+              Build build, Encode encode, Decode decode) {
+  if (std::optional<T> cached = cachedLoad<T>(cache, kind, key, decode)) return std::move(*cached);
   T built = build();
   if (cache && cache->enabled()) cache->store(kind, key, encode(built));
   return built;

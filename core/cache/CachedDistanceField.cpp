@@ -18,8 +18,18 @@ ContentHash::Digest distanceFieldKey(const TriangleMesh& mesh,
 
 std::unique_ptr<const MeshDistanceField> cachedDistanceField(
     const TriangleMesh& mesh, const MeshDistanceFieldOptions& options, const BuildCache* cache,
-    ThreadPool* pool) {
+    ThreadPool* pool, FieldFill fill) {
   using Field = std::unique_ptr<const MeshDistanceField>;
+  const auto decode = [](const std::uint8_t* data, std::size_t size) -> Field {
+    ByteReader in(data, size);
+    return MeshDistanceField::fromBytes(in);
+  };
+  if (fill == FieldFill::OnDemand) {
+    if (std::optional<Field> cached =
+            cachedLoad<Field>(cache, "distance-field", distanceFieldKey(mesh, options), decode))
+      return std::move(*cached);
+    return std::make_unique<const MeshDistanceField>(mesh, options, pool, FieldFill::OnDemand);
+  }
   return cachedBuild<Field>(
       cache, "distance-field", distanceFieldKey(mesh, options),
       [&] { return std::make_unique<const MeshDistanceField>(mesh, options, pool); },
@@ -28,10 +38,7 @@ std::unique_ptr<const MeshDistanceField> cachedDistanceField(
         field->writeBytes(out);
         return std::move(out.bytes());
       },
-      [](const std::uint8_t* data, std::size_t size) -> Field {
-        ByteReader in(data, size);
-        return MeshDistanceField::fromBytes(in);
-      });
+      decode);
 }
 
 }  // namespace evograsp

@@ -27,7 +27,8 @@ GraspProblem::GraspProblem(HandModel hand, ObjectModel object, GraspProblemOptio
     return std::make_unique<const HandCollisionModel>(hand_, object_.mesh, options.collision,
                                                       options.cache);
   });
-  field_ = cachedDistanceField(object_.mesh, options.distance_field, options.cache, options.pool);
+  field_ = cachedDistanceField(object_.mesh, options.distance_field, options.cache, options.pool,
+                               options.field_fill);
   collision_ = collision.get();
   gap_bounds_.reserve(hand_.links.size());
   for (const Link& link : hand_.links) gap_bounds_.emplace_back(link.mesh);

@@ -33,6 +33,9 @@ struct GraspProblemOptions {
   const BuildCache* cache = nullptr;
   // Where parallel builds run (null: a pool of the hardware's threads for the build).
   ThreadPool* pool = nullptr;
+  // When the object's distance field is filled: at once for planning (and then stored in the
+  // cache), or on demand for a few evaluations, which read a small part of it.
+  FieldFill field_fill = FieldFill::Now;
   // The contact energy's contacts (defaultContactMode when absent). Auto replaces the hand's
   // virtual contacts with ones generated from its links; preset needs the file's.
   std::optional<ContactMode> contacts;

@@ -91,26 +91,19 @@ int cubeFeature(const Eigen::Vector3d& p, double h, const Eigen::Vector3d& a,
 
 }  // namespace
 
-bool MeshDistanceField::Grid::locate(const Eigen::Vector3d& p, std::size_t& index) const {
+const MeshDistanceField::Candidate MeshDistanceField::kNoCandidates{};
+
+bool MeshDistanceField::Grid::locate(const Eigen::Vector3d& p, Eigen::Vector3i& i,
+                                     std::size_t& at) const {
   if (dims.x() == 0) return false;
   const Eigen::Vector3d f = (p - origin) / cell;
   // Compared as doubles first: casting an out-of-range or NaN double to int is undefined.
   if (!(f.x() >= 0.0 && f.y() >= 0.0 && f.z() >= 0.0 && f.x() < dims.x() && f.y() < dims.y() &&
         f.z() < dims.z()))
     return false;
-  const auto ix = static_cast<std::size_t>(f.x());
-  const auto iy = static_cast<std::size_t>(f.y());
-  const auto iz = static_cast<std::size_t>(f.z());
-  index = ix + static_cast<std::size_t>(dims.x()) * (iy + static_cast<std::size_t>(dims.y()) * iz);
+  i = Eigen::Vector3i(static_cast<int>(f.x()), static_cast<int>(f.y()), static_cast<int>(f.z()));
+  at = brickIndex(i.x(), i.y(), i.z(), bricks);
   return true;
-}
-
-Eigen::Vector3d MeshDistanceField::Grid::centre(std::size_t index) const {
-  const auto nx = static_cast<std::size_t>(dims.x());
-  const auto ny = static_cast<std::size_t>(dims.y());
-  const Eigen::Vector3d i(static_cast<double>(index % nx), static_cast<double>((index / nx) % ny),
-                          static_cast<double>(index / (nx * ny)));
-  return origin + (i.array() + 0.5).matrix() * cell;
 }
 
 Aabb MeshDistanceField::Grid::bounds() const {
@@ -121,7 +114,8 @@ Aabb MeshDistanceField::Grid::bounds() const {
   return box;
 }
 
-MeshDistanceField::MeshDistanceField(const TriangleMesh& mesh, Options options, ThreadPool* pool) {
+MeshDistanceField::MeshDistanceField(const TriangleMesh& mesh, Options options, ThreadPool* pool,
+                                     FieldFill fill) {
   if (mesh.empty()) throw InvalidArgument("MeshDistanceField: the mesh has no triangles");
   if (!(options.cell_mm > 0.0) || !(options.coarse_cell_mm > 0.0) || !(options.mid_cell_mm > 0.0) ||
       !std::isfinite(options.mid_cell_mm) || !std::isfinite(options.cell_mm) ||
@@ -158,49 +152,162 @@ MeshDistanceField::MeshDistanceField(const TriangleMesh& mesh, Options options, 
   }
   buildBvh();
 
-  const auto layout = [this](Grid& grid, double margin, double cell, std::size_t max_cells) {
-    const Eigen::Vector3d extent = mesh_bounds_.size() + Eigen::Vector3d::Constant(2.0 * margin);
-    const auto dimsFor = [&extent](double size) {
-      return Eigen::Vector3i(std::max(1, static_cast<int>(std::ceil(extent.x() / size))),
-                             std::max(1, static_cast<int>(std::ceil(extent.y() / size))),
-                             std::max(1, static_cast<int>(std::ceil(extent.z() / size))));
-    };
-    const auto count = [](const Eigen::Vector3i& d) {
-      return static_cast<double>(d.x()) * static_cast<double>(d.y()) * static_cast<double>(d.z());
-    };
-    Eigen::Vector3i dims = dimsFor(cell);
-    while (count(dims) > static_cast<double>(max_cells)) {
-      cell *= 1.001 * std::cbrt(count(dims) / static_cast<double>(max_cells));
-      dims = dimsFor(cell);
+  layout(fine_, options.margin_mm, options.cell_mm, kMaxFineCells);
+  fine_.with_planes = true;
+  allocate(fine_);
+  if (options.coarse_margin_mm > options.margin_mm) {
+    if (options.mid_margin_mm > options.margin_mm &&
+        options.mid_margin_mm < options.coarse_margin_mm) {
+      layout(mid_, options.mid_margin_mm, options.mid_cell_mm, kMaxMidCells);
+      mid_.has_inner = true;
+      mid_.inner_box = fine_.bounds();
+      mid_.with_planes = true;
+      allocate(mid_);
+      if (overBudget(mid_, kMaxMidBytes)) mid_ = Grid{};
     }
-    grid.cell = cell;
-    grid.dims = dims;
-    grid.half_diagonal = 0.5 * std::sqrt(3.0) * cell;
-    grid.inv_cell = 1.0 / cell;
-    grid.plane_scale = cell / kNormalScale;
-    // Centred on the mesh so the rounding up of the cell count is shared by both sides.
-    grid.origin = mesh_bounds_.center() - 0.5 * dims.cast<double>() * cell;
+    // Empty inside the fine grid alone, as before the middle grid existed: its centre bounds
+    // feed distanceLowerBound, which must not change with the middle grid.
+    layout(coarse_, options.coarse_margin_mm, options.coarse_cell_mm, kMaxCoarseCells);
+    coarse_.has_inner = true;
+    coarse_.inner_box = fine_.bounds();
+    coarse_.refine = true;
+    allocate(coarse_);
+    if (overBudget(coarse_, kMaxCoarseBytes)) coarse_ = Grid{};
+  }
+  if (fill == FieldFill::Now) fillAll(pool);
+}
+
+MeshDistanceField::~MeshDistanceField() = default;
+
+void MeshDistanceField::layout(Grid& grid, double margin, double cell,
+                               std::size_t max_cells) const {
+  const Eigen::Vector3d extent = mesh_bounds_.size() + Eigen::Vector3d::Constant(2.0 * margin);
+  const auto dimsFor = [&extent](double size) {
+    return Eigen::Vector3i(std::max(1, static_cast<int>(std::ceil(extent.x() / size))),
+                           std::max(1, static_cast<int>(std::ceil(extent.y() / size))),
+                           std::max(1, static_cast<int>(std::ceil(extent.z() / size))));
   };
+  const auto count = [](const Eigen::Vector3i& d) {
+    return static_cast<double>(d.x()) * static_cast<double>(d.y()) * static_cast<double>(d.z());
+  };
+  Eigen::Vector3i dims = dimsFor(cell);
+  while (count(dims) > static_cast<double>(max_cells)) {
+    cell *= 1.001 * std::cbrt(count(dims) / static_cast<double>(max_cells));
+    dims = dimsFor(cell);
+  }
+  grid.cell = cell;
+  grid.dims = dims;
+  grid.half_diagonal = 0.5 * std::sqrt(3.0) * cell;
+  grid.inv_cell = 1.0 / cell;
+  grid.plane_scale = cell / kNormalScale;
+  // Centred on the mesh so the rounding up of the cell count is shared by both sides.
+  grid.origin = mesh_bounds_.center() - 0.5 * dims.cast<double>() * cell;
+  grid.bricks = (dims.array() + 3) / 4;
+}
+
+void MeshDistanceField::allocate(Grid& grid) {
+  const std::size_t n = grid.brickCount();
+  grid.offsets.assign(65 * n, 0);
+  grid.centre_distance.assign(64 * n, 0);
+  grid.planes.assign(grid.with_planes ? 64 * n : 0, CellPlane{});
+  grid.lists = std::make_unique<std::atomic<const Candidate*>[]>(n);
+  grid.claims = std::make_unique<std::atomic<std::uint8_t>[]>(n);
+  for (std::size_t b = 0; b < n; ++b) {
+    grid.lists[b].store(nullptr, std::memory_order_relaxed);
+    grid.claims[b].store(0, std::memory_order_relaxed);
+  }
+  grid.filled_here.resize(n);
+}
+
+bool MeshDistanceField::overBudget(const Grid& grid, std::size_t max_bytes) const {
+  // Bricks at 1/6, 1/2 and 5/6 of each axis; the estimate scales their mean to every brick the
+  // inner grid does not cover.
+  const auto insideInner = [&grid](const Eigen::Vector3i& b) {
+    const Eigen::Vector3d lo = grid.origin + (4 * b).cast<double>() * grid.cell;
+    const Eigen::Vector3d hi =
+        grid.origin +
+        (4 * b.array() + 4).min(grid.dims.array()).matrix().cast<double>() * grid.cell;
+    return (lo.array() >= grid.inner_box.min.array()).all() &&
+           (hi.array() <= grid.inner_box.max.array()).all();
+  };
+  std::size_t outside = 0;
+  for (int z = 0; z < grid.bricks.z(); ++z)
+    for (int y = 0; y < grid.bricks.y(); ++y)
+      for (int x = 0; x < grid.bricks.x(); ++x) outside += !insideInner({x, y, z});
+  std::size_t sampled = 0, candidates = 0;
+  std::vector<std::size_t> seen;
+  for (int k = 0; k < 27; ++k) {
+    const Eigen::Vector3i b((grid.bricks.x() * (2 * (k % 3) + 1)) / 6,
+                            (grid.bricks.y() * (2 * (k / 3 % 3) + 1)) / 6,
+                            (grid.bricks.z() * (2 * (k / 9) + 1)) / 6);
+    const std::size_t brick =
+        static_cast<std::size_t>(b.x() + grid.bricks.x() * (b.y() + grid.bricks.y() * b.z()));
+    if (insideInner(b) || std::find(seen.begin(), seen.end(), brick) != seen.end()) continue;
+    seen.push_back(brick);
+    ensure(grid, brick);
+    candidates += grid.offsets[65 * brick + 64];
+    ++sampled;
+  }
+  if (sampled == 0) return false;
+  const double estimate = static_cast<double>(candidates) / static_cast<double>(sampled) *
+                          static_cast<double>(outside) * sizeof(Candidate);
+  return estimate > static_cast<double>(max_bytes);
+}
+
+void MeshDistanceField::fillAll(ThreadPool* pool) const {
+  if (complete()) return;
   std::unique_ptr<ThreadPool> own_pool;
   if (!pool) {
     own_pool = std::make_unique<ThreadPool>(
         static_cast<int>(std::max(1u, std::min(8u, std::thread::hardware_concurrency()))));
     pool = own_pool.get();
   }
-  layout(fine_, options.margin_mm, options.cell_mm, kMaxFineCells);
-  fillGrid(fine_, nullptr, false, true, *pool);
-  if (options.coarse_margin_mm > options.margin_mm) {
-    if (options.mid_margin_mm > options.margin_mm &&
-        options.mid_margin_mm < options.coarse_margin_mm) {
-      layout(mid_, options.mid_margin_mm, options.mid_cell_mm, kMaxMidCells);
-      fillGrid(mid_, &fine_, false, true, *pool);
-      if (mid_.candidates.size() * sizeof(Candidate) > kMaxMidBytes) mid_ = Grid{};
+  for (const Grid* grid : {&fine_, &mid_, &coarse_}) {
+    pool->parallelFor(
+        grid->brickCount(),
+        [this, grid](std::size_t first, std::size_t end, int) {
+          for (std::size_t b = first; b < end; ++b) ensure(*grid, b);
+        },
+        4);
+  }
+}
+
+std::size_t MeshDistanceField::filledBrickCount() const {
+  std::size_t filled = 0;
+  for (const Grid* grid : {&fine_, &mid_, &coarse_})
+    for (std::size_t b = 0; b < grid->brickCount(); ++b)
+      filled += grid->lists[b].load(std::memory_order_acquire) != nullptr;
+  return filled;
+}
+
+bool MeshDistanceField::complete() const {
+  return filledBrickCount() == fine_.brickCount() + mid_.brickCount() + coarse_.brickCount();
+}
+
+std::size_t MeshDistanceField::candidateCount(const Grid& grid) const {
+  std::size_t total = 0;
+  for (std::size_t b = 0; b < grid.brickCount(); ++b)
+    if (grid.lists[b].load(std::memory_order_acquire)) total += grid.offsets[65 * b + 64];
+  return total;
+}
+
+const MeshDistanceField::Candidate* MeshDistanceField::fillBrick(const Grid& grid,
+                                                                 std::size_t brick) const {
+  for (;;) {
+    if (const Candidate* list = grid.lists[brick].load(std::memory_order_acquire)) return list;
+    std::uint8_t unclaimed = 0;
+    if (grid.claims[brick].compare_exchange_strong(unclaimed, 1, std::memory_order_acquire)) {
+      try {
+        const Candidate* list = buildBrick(grid, brick);
+        grid.lists[brick].store(list, std::memory_order_release);
+        return list;
+      } catch (...) {
+        // Another thread may take the brick up again.
+        grid.claims[brick].store(0, std::memory_order_release);
+        throw;
+      }
     }
-    // Filled around the fine grid alone, as before the middle grid existed: its centre bounds
-    // feed distanceLowerBound, which must not change with the middle grid.
-    layout(coarse_, options.coarse_margin_mm, options.coarse_cell_mm, kMaxCoarseCells);
-    fillGrid(coarse_, &fine_, true, false, *pool);
-    if (coarse_.candidates.size() * sizeof(Candidate) > kMaxCoarseBytes) coarse_ = Grid{};
+    std::this_thread::yield();
   }
 }
 
@@ -562,155 +669,102 @@ void MeshDistanceField::dropSharedFeatures(const Eigen::Vector3d& c, double half
   }
 }
 
-void MeshDistanceField::fillGrid(Grid& grid, const Grid* inner, bool refine, bool planes,
-                                 ThreadPool& pool) const {
-  const std::size_t cells = grid.cellCount();
-  grid.bricks = (grid.dims.array() + 3) / 4;
-  if (planes) grid.planes.assign(64 * static_cast<std::size_t>(grid.bricks.prod()), CellPlane{});
-  const Aabb inner_box = inner ? inner->bounds() : Aabb{};
+const MeshDistanceField::Candidate* MeshDistanceField::buildBrick(const Grid& grid,
+                                                                  std::size_t brick) const {
+  const auto bx = static_cast<std::size_t>(grid.bricks.x());
+  const auto by = static_cast<std::size_t>(grid.bricks.y());
+  const Eigen::Vector3i first =
+      4 * Eigen::Vector3i(static_cast<int>(brick % bx), static_cast<int>((brick / bx) % by),
+                          static_cast<int>(brick / (bx * by)));
+  const Eigen::Vector3i last = (first.array() + 4).min(grid.dims.array());
   const double half_side = 0.5 * grid.cell;
-  const auto insideInner = [&](const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
-    return inner && (lo.array() >= inner_box.min.array()).all() &&
-           (hi.array() <= inner_box.max.array()).all();
+  const auto insideInner = [&grid](const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+    return grid.has_inner && (lo.array() >= grid.inner_box.min.array()).all() &&
+           (hi.array() <= grid.inner_box.max.array()).all();
   };
 
   // Cells are filled by blocks of 2x2x2: the block's own candidate list (computed like a cell's)
   // holds every triangle that can be closest anywhere in it, so its cells need not search the
-  // tree again and test only that short list.
-  constexpr int kBlock = 2;
-  const Eigen::Vector3i blocks = (grid.dims.array() + (kBlock - 1)) / kBlock;
-  const std::size_t block_count = static_cast<std::size_t>(blocks.x()) *
-                                  static_cast<std::size_t>(blocks.y()) *
-                                  static_cast<std::size_t>(blocks.z());
-  struct BlockResult {
-    std::vector<std::size_t> cells;  // in the order their candidates follow
-    std::vector<Candidate> candidates;
-  };
-  std::vector<BlockResult> results(block_count);
-  std::vector<std::uint32_t> counts(cells, 0);
-  struct Scratch {
-    std::vector<Near> block_near, near, kept;
-  };
-  std::vector<Scratch> scratch(static_cast<std::size_t>(pool.size()));
-
-  // Blocks go in fixed runs, each starting its nearest-triangle seed afresh: the seed can
-  // decide between triangles at equal distance, so runs that do not depend on the thread count
-  // keep the field the same bit for bit however many threads build it (as the build cache
-  // assumes).
-  constexpr std::size_t kRun = 16;
-  const std::size_t runs = (block_count + kRun - 1) / kRun;
-  const auto fillRuns = [&](std::size_t first_run, std::size_t end_run, int worker) {
-    std::vector<Near>& block_near = scratch[static_cast<std::size_t>(worker)].block_near;
-    std::vector<Near>& near = scratch[static_cast<std::size_t>(worker)].near;
-    std::vector<Near>& kept = scratch[static_cast<std::size_t>(worker)].kept;
-    for (std::size_t run = first_run; run < end_run; ++run) {
-      int seed = -1;
-      for (std::size_t b = run * kRun; b < std::min(block_count, (run + 1) * kRun); ++b) {
-        const Eigen::Vector3i bi(static_cast<int>(b % static_cast<std::size_t>(blocks.x())),
-                                 static_cast<int>((b / static_cast<std::size_t>(blocks.x())) %
-                                                  static_cast<std::size_t>(blocks.y())),
-                                 static_cast<int>(b / (static_cast<std::size_t>(blocks.x()) *
-                                                       static_cast<std::size_t>(blocks.y()))));
-        const Eigen::Vector3i first = bi * kBlock;
-        const Eigen::Vector3i last = (first.array() + kBlock).min(grid.dims.array());
-        const Eigen::Vector3d lo = grid.origin + first.cast<double>() * grid.cell;
-        const Eigen::Vector3d hi = grid.origin + last.cast<double>() * grid.cell;
-        if (insideInner(lo, hi)) continue;
-        // The block is taken as a cube around its centre, which also covers a clipped block.
-        gather(0.5 * (lo + hi), kBlock * half_side, nullptr, false, seed, block_near);
-
-        BlockResult& result = results[b];
-        for (int z = first.z(); z < last.z(); ++z)
-          for (int y = first.y(); y < last.y(); ++y)
-            for (int x = first.x(); x < last.x(); ++x) {
-              const std::size_t cell =
-                  static_cast<std::size_t>(x) +
-                  static_cast<std::size_t>(grid.dims.x()) *
-                      (static_cast<std::size_t>(y) +
-                       static_cast<std::size_t>(grid.dims.y()) * static_cast<std::size_t>(z));
-              const Eigen::Vector3d c = grid.centre(cell);
-              // Cells the inner grid answers entirely stay empty.
-              if (insideInner(c.array() - half_side, c.array() + half_side)) continue;
-              gather(c, half_side, &block_near, refine, seed, near);
-              std::sort(near.begin(), near.end(), [](const Near& l, const Near& r) {
-                return l.distance < r.distance ||
-                       (l.distance == r.distance && l.triangle < r.triangle);
-              });
-              const double eps = 1e-7 + 1e-9 * near.front().distance;
-              dropSharedFeatures(c, half_side, near, kept);
-              for (const Near& e : kept) {
-                // Rounded down so it stays a lower bound after the narrowing to float.
-                const float lb =
-                    std::nextafter(static_cast<float>(std::max(0.0, e.distance - eps)), 0.0f);
-                Candidate candidate{e.triangle,
-                                    std::max(0.0f, lb),
-                                    {0, 0, 0},
-                                    static_cast<std::int16_t>(e.feature)};
-                // On the triangle there is no supporting direction: a zero normal and a zero
-                // bound make the query test it.
-                if (e.distance > eps) {
-                  const Eigen::Vector3d n = (c - e.point) / e.distance;
-                  for (int k = 0; k < 3; ++k)
-                    candidate.normal[k] =
-                        static_cast<std::int16_t>(std::lround(n[k] * kNormalScale));
-                } else {
-                  candidate.lower_bound = 0.0f;
-                }
-                result.candidates.push_back(candidate);
-              }
-              if (planes)
-                grid.planes[Grid::brickIndex(x, y, z, grid.bricks)] =
-                    cellPlane(near, c, half_side, eps);
-              result.cells.push_back(cell);
-              counts[cell] = static_cast<std::uint32_t>(kept.size());
+  // tree again and test only that short list. The nearest-triangle seed, which can decide between
+  // triangles at equal distance, starts afresh in every brick, so a brick does not depend on
+  // which bricks were filled before it or on which thread fills it.
+  std::vector<Near> block_near, near, kept;
+  std::vector<Candidate> found;  // in the order the cells are visited
+  std::uint32_t count[64] = {}, start[64] = {};
+  int seed = -1;
+  for (int block = 0; block < 8; ++block) {
+    const Eigen::Vector3i block_first =
+        first + 2 * Eigen::Vector3i(block & 1, (block >> 1) & 1, (block >> 2) & 1);
+    if ((block_first.array() >= last.array()).any()) continue;
+    const Eigen::Vector3i block_last = (block_first.array() + 2).min(last.array());
+    const Eigen::Vector3d lo = grid.origin + block_first.cast<double>() * grid.cell;
+    const Eigen::Vector3d hi = grid.origin + block_last.cast<double>() * grid.cell;
+    if (insideInner(lo, hi)) continue;
+    // The block is taken as a cube around its centre, which also covers a clipped block.
+    gather(0.5 * (lo + hi), 2 * half_side, nullptr, false, seed, block_near);
+    for (int z = block_first.z(); z < block_last.z(); ++z)
+      for (int y = block_first.y(); y < block_last.y(); ++y)
+        for (int x = block_first.x(); x < block_last.x(); ++x) {
+          const Eigen::Vector3d c = grid.centreOf({x, y, z});
+          // Cells the inner grid answers entirely stay empty.
+          if (insideInner(c.array() - half_side, c.array() + half_side)) continue;
+          gather(c, half_side, &block_near, grid.refine, seed, near);
+          std::sort(near.begin(), near.end(), [](const Near& l, const Near& r) {
+            return l.distance < r.distance || (l.distance == r.distance && l.triangle < r.triangle);
+          });
+          const double eps = 1e-7 + 1e-9 * near.front().distance;
+          dropSharedFeatures(c, half_side, near, kept);
+          const std::size_t at = Grid::brickIndex(x, y, z, grid.bricks);
+          const std::size_t k = at & 63;
+          start[k] = static_cast<std::uint32_t>(found.size());
+          count[k] = static_cast<std::uint32_t>(kept.size());
+          for (const Near& e : kept) {
+            // Rounded down so it stays a lower bound after the narrowing to float.
+            const float lb =
+                std::nextafter(static_cast<float>(std::max(0.0, e.distance - eps)), 0.0f);
+            Candidate candidate{
+                e.triangle, std::max(0.0f, lb), {0, 0, 0}, static_cast<std::int16_t>(e.feature)};
+            // On the triangle there is no supporting direction: a zero normal and a zero bound
+            // make the query test it.
+            if (e.distance > eps) {
+              const Eigen::Vector3d n = (c - e.point) / e.distance;
+              for (int j = 0; j < 3; ++j)
+                candidate.normal[j] = static_cast<std::int16_t>(std::lround(n[j] * kNormalScale));
+            } else {
+              candidate.lower_bound = 0.0f;
             }
-      }
-    }
-  };
-  pool.parallelFor(runs, fillRuns, 4);
-
-  std::size_t total = 0;
-  for (const std::uint32_t count : counts) total += count;
-  if (total > std::numeric_limits<std::uint32_t>::max())
-    throw InvalidArgument("MeshDistanceField: too many candidates; use larger cells");
-  grid.offsets.assign(cells + 1, 0);
-  for (std::size_t cell = 0; cell < cells; ++cell)
-    grid.offsets[cell + 1] = grid.offsets[cell] + counts[cell];
-  grid.candidates.resize(total);
-  for (BlockResult& result : results) {
-    const Candidate* from = result.candidates.data();
-    for (const std::size_t cell : result.cells) {
-      std::copy(from, from + counts[cell], grid.candidates.begin() + grid.offsets[cell]);
-      from += counts[cell];
-    }
-    BlockResult().cells.swap(result.cells);
-    std::vector<Candidate>().swap(result.candidates);
+            found.push_back(candidate);
+          }
+          // Lists are sorted by the (rounded-down) distance from the cell centre, so the first
+          // entry is the centre's distance to the mesh.
+          grid.centre_distance[at] = static_cast<std::uint16_t>(std::min(
+              65535.0,
+              std::floor(static_cast<double>(found[start[k]].lower_bound) * Grid::kDistanceScale)));
+          if (grid.with_planes) {
+            grid.planes[at] = cellPlane(near, c, half_side, eps);
+            grid.planes[at].centre = grid.centre_distance[at];
+          }
+        }
   }
-  // Lists are sorted by the (rounded-down) distance from the cell centre, so the first entry is
-  // the centre's distance to the mesh.
-  grid.centre_distance.assign(64 * static_cast<std::size_t>(grid.bricks.prod()), 0);
-  for (int z = 0; z < grid.dims.z(); ++z)
-    for (int y = 0; y < grid.dims.y(); ++y)
-      for (int x = 0; x < grid.dims.x(); ++x) {
-        const std::size_t cell =
-            static_cast<std::size_t>(x) +
-            static_cast<std::size_t>(grid.dims.x()) *
-                (static_cast<std::size_t>(y) +
-                 static_cast<std::size_t>(grid.dims.y()) * static_cast<std::size_t>(z));
-        if (grid.offsets[cell + 1] == grid.offsets[cell]) continue;
-        const double d = static_cast<double>(grid.candidates[grid.offsets[cell]].lower_bound);
-        const std::size_t at = Grid::brickIndex(x, y, z, grid.bricks);
-        grid.centre_distance[at] =
-            static_cast<std::uint16_t>(std::min(65535.0, std::floor(d * Grid::kDistanceScale)));
-        if (!grid.planes.empty()) grid.planes[at].centre = grid.centre_distance[at];
-      }
+  if (found.empty()) return &kNoCandidates;
+  std::unique_ptr<Candidate[]> list(new Candidate[found.size()]);
+  std::uint32_t* offsets = grid.offsets.data() + 65 * brick;
+  offsets[0] = 0;
+  for (std::size_t k = 0; k < 64; ++k) {
+    std::copy(found.begin() + start[k], found.begin() + start[k] + count[k],
+              list.get() + offsets[k]);
+    offsets[k + 1] = offsets[k] + count[k];
+  }
+  grid.filled_here[brick] = std::move(list);
+  return grid.filled_here[brick].get();
 }
 
-ClosestPointResult MeshDistanceField::queryGrid(const Grid& grid, std::size_t cell,
+ClosestPointResult MeshDistanceField::queryGrid(const Grid& grid, const Candidate* list,
+                                                std::size_t at, const Eigen::Vector3i& i,
                                                 const Eigen::Vector3d& p) const {
-  const Candidate* it = grid.candidates.data() + grid.offsets[cell];
-  const Candidate* const end = grid.candidates.data() + grid.offsets[cell + 1];
-  const Eigen::Vector3d delta = p - grid.centre(cell);
+  const Candidate* it = list + grid.listBegin(at);
+  const Candidate* const end = list + grid.listEnd(at);
+  const Eigen::Vector3d delta = p - grid.centreOf(i);
   const double r = delta.norm();
   const Eigen::Vector3d scaled = delta / kNormalScale;
   const double slack = kNormalSlack * r;
@@ -761,41 +815,53 @@ void MeshDistanceField::trianglesNear(const Eigen::Vector3d& p_O, double radius,
   }
 }
 
-const MeshDistanceField::Grid* MeshDistanceField::answeringGrid(const Eigen::Vector3d& p,
-                                                                std::size_t& cell) const {
-  if (fine_.locate(p, cell)) return &fine_;
+const MeshDistanceField::Grid* MeshDistanceField::answeringGrid(const Eigen::Vector3d& p, bool fill,
+                                                                const Candidate*& list,
+                                                                std::size_t& at,
+                                                                Eigen::Vector3i& i) const {
   // Cells of the middle grid inside the fine one are empty; only points on the fine grid's
   // upper faces can land in them, and those go on to the outer grid.
-  if (mid_.locate(p, cell) && mid_.offsets[cell + 1] > mid_.offsets[cell]) return &mid_;
-  if (coarse_.locate(p, cell) && coarse_.offsets[cell + 1] > coarse_.offsets[cell]) return &coarse_;
+  for (const Grid* grid : {&fine_, &mid_, &coarse_}) {
+    if (!grid->locate(p, i, at)) continue;
+    const std::size_t brick = at >> 6;
+    list = fill ? ensure(*grid, brick) : grid->lists[brick].load(std::memory_order_acquire);
+    if (!list) return nullptr;
+    if (grid == &fine_ || grid->listEnd(at) > grid->listBegin(at)) return grid;
+  }
   return nullptr;
 }
 
 void MeshDistanceField::prefetch(const Eigen::Vector3d& p_O, int stage) const {
   // Far points (a hand well away from the object) are answered by the middle or outer grid,
   // whose lists miss the cache just as the fine grid's do.
-  std::size_t cell = 0;
+  Eigen::Vector3i i;
+  std::size_t at = 0;
   if (stage == 0) {
     // Which grid answers depends on the offsets this stage is to fetch, so take the first grid
     // holding the point.
-    const Grid* grid = fine_.locate(p_O, cell)     ? &fine_
-                       : mid_.locate(p_O, cell)    ? &mid_
-                       : coarse_.locate(p_O, cell) ? &coarse_
-                                                   : nullptr;
-    if (grid) __builtin_prefetch(grid->offsets.data() + cell);
+    for (const Grid* grid : {&fine_, &mid_, &coarse_})
+      if (grid->locate(p_O, i, at)) {
+        __builtin_prefetch(grid->offsets.data() + at + (at >> 6));
+        return;
+      }
     return;
   }
-  const Grid* grid = answeringGrid(p_O, cell);
-  if (!grid || grid->offsets[cell + 1] == grid->offsets[cell]) return;
-  const Candidate* first = grid->candidates.data() + grid->offsets[cell];
+  // Only hints: a brick not filled yet is left to the query.
+  const Candidate* list = nullptr;
+  const Grid* grid = answeringGrid(p_O, false, list, at, i);
+  if (!grid || grid->listEnd(at) == grid->listBegin(at)) return;
+  const Candidate* first = list + grid->listBegin(at);
   __builtin_prefetch(first);
   __builtin_prefetch(first + 4);
   __builtin_prefetch(&triangles_[static_cast<std::size_t>(first->triangle)]);
 }
 
 ClosestPointResult MeshDistanceField::closest(const Eigen::Vector3d& p_O) const {
-  std::size_t cell = 0;
-  if (const Grid* grid = answeringGrid(p_O, cell)) return queryGrid(*grid, cell, p_O);
+  const Candidate* list = nullptr;
+  std::size_t at = 0;
+  Eigen::Vector3i i;
+  if (const Grid* grid = answeringGrid(p_O, true, list, at, i))
+    return queryGrid(*grid, list, at, i, p_O);
   if (!p_O.allFinite()) throw InvalidArgument("MeshDistanceField: non-finite query point");
   double best2 = std::numeric_limits<double>::infinity();
   int best = -1;
@@ -807,9 +873,15 @@ ClosestPointResult MeshDistanceField::closest(const Eigen::Vector3d& p_O) const 
 
 std::size_t MeshDistanceField::memoryBytes() const {
   const auto grid = [](const Grid& g) {
+    const std::size_t n = g.brickCount();
+    std::size_t candidates = 0;
+    for (std::size_t b = 0; b < n; ++b)
+      if (g.lists[b].load(std::memory_order_acquire)) candidates += g.offsets[65 * b + 64];
     return g.offsets.capacity() * sizeof(std::uint32_t) +
            g.centre_distance.capacity() * sizeof(std::uint16_t) +
-           g.planes.capacity() * sizeof(CellPlane) + g.candidates.capacity() * sizeof(Candidate);
+           g.planes.capacity() * sizeof(CellPlane) + candidates * sizeof(Candidate) +
+           n * (sizeof(std::atomic<const Candidate*>) + sizeof(std::atomic<std::uint8_t>) +
+                sizeof(std::unique_ptr<Candidate[]>));
   };
   return sizeof(*this) + triangles_.capacity() * sizeof(Triangle) +
          triangle_boxes_.capacity() * sizeof(Aabb) + bvh_order_.capacity() * sizeof(int) +

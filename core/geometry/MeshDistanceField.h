@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -30,27 +31,43 @@ struct MeshDistanceFieldOptions {
   double mid_margin_mm = 80;
 };
 
+// When a field fills its grids: all at once in the constructor (for planners, which query
+// everywhere), or brick by brick on first query (for a one-off evaluation, which reads a few
+// hundred cells of millions). Both give the same answers bit for bit.
+enum class FieldFill { Now, OnDemand };
+
 // Exact closest point on a triangle mesh, precomputed for repeated queries (the contact energy
 // asks for it hundreds of thousands of times per second). Unlike a sampled distance grid, every
 // answer equals closestPointBruteForce up to floating-point ties: each grid cell keeps the
 // triangles that can be closest to some point of the cell, sorted by distance from the cell
 // centre, and a query tests them until the next lower bound exceeds its best. Queries beyond both
-// grids use an AABB tree. Immutable after construction, so concurrent queries are safe; queries
-// never allocate.
+// grids use an AABB tree. Logically immutable, so concurrent queries are safe. Cells are built
+// per brick of 4x4x4, each from the mesh alone, so a brick filled on demand equals the same brick
+// of a field filled at once; a query that meets an unfilled brick fills it (allocating, once),
+// and any other thread wanting that brick waits for it.
 class MeshDistanceField {
  public:
   using Options = MeshDistanceFieldOptions;
 
   // Throws InvalidArgument on an empty mesh, bad vertex indices, non-finite vertices,
   // non-positive cell sizes or negative margins.
-  // The grids are filled on `pool` when given, else on a pool of its own; the result does not
-  // depend on the thread count.
+  // With FieldFill::Now the grids are filled on `pool` when given, else on a pool of its own;
+  // the result does not depend on the thread count.
   explicit MeshDistanceField(const TriangleMesh& mesh, Options options = {},
-                             ThreadPool* pool = nullptr);
+                             ThreadPool* pool = nullptr, FieldFill fill = FieldFill::Now);
+  ~MeshDistanceField();
+  MeshDistanceField(const MeshDistanceField&) = delete;
+  MeshDistanceField& operator=(const MeshDistanceField&) = delete;
+
+  // Fills every brick not yet filled (on `pool`, or a pool of its own); safe beside queries.
+  void fillAll(ThreadPool* pool = nullptr) const;
+  bool complete() const;
+  std::size_t filledBrickCount() const;
 
   // The field's byte image for the build cache, and back. fromBytes checks every size and index
   // against the image itself and throws CacheFormatError on a mismatch, so a damaged image
-  // never yields a field that reads out of bounds. writeBytes(fromBytes(image)) == image.
+  // never yields a field that reads out of bounds. writeBytes(fromBytes(image)) == image. The
+  // image holds the bricks filled so far; the others are filled on demand after reading.
   void writeBytes(ByteWriter& out) const;
   static std::unique_ptr<MeshDistanceField> fromBytes(ByteReader& in);
 
@@ -71,7 +88,7 @@ class MeshDistanceField {
   // node it visits.
   double distanceLowerBound(const Eigen::Vector3d& p_O) const {
     double bound;
-    if (fine_.centreBound(p_O, bound) || coarse_.centreBound(p_O, bound)) return bound;
+    if (centreBound(fine_, p_O, bound) || centreBound(coarse_, p_O, bound)) return bound;
     const Eigen::Vector3d d =
         (mesh_bounds_.min - p_O).cwiseMax(p_O - mesh_bounds_.max).cwiseMax(0.0);
     return d.norm();
@@ -83,8 +100,8 @@ class MeshDistanceField {
   // larger; elsewhere it equals distanceLowerBound. Costs a 16-byte read more than that one.
   double tightLowerBound(const Eigen::Vector3d& p_O) const {
     double bound;
-    if (fine_.planeBound(p_O, bound) || mid_.planeBound(p_O, bound) ||
-        coarse_.centreBound(p_O, bound))
+    if (planeBound(fine_, p_O, bound) || planeBound(mid_, p_O, bound) ||
+        centreBound(coarse_, p_O, bound))
       return bound;
     const Eigen::Vector3d d =
         (mesh_bounds_.min - p_O).cwiseMax(p_O - mesh_bounds_.max).cwiseMax(0.0);
@@ -109,8 +126,9 @@ class MeshDistanceField {
   Aabb coarseBounds() const { return coarse_.bounds(); }
   double midCellMm() const { return mid_.cell; }
   Aabb midBounds() const { return mid_.bounds(); }
-  std::size_t fineCandidateCount() const { return fine_.candidates.size(); }
-  std::size_t coarseCandidateCount() const { return coarse_.candidates.size(); }
+  // Of the bricks filled so far.
+  std::size_t fineCandidateCount() const { return candidateCount(fine_); }
+  std::size_t coarseCandidateCount() const { return candidateCount(coarse_); }
 
  private:
   struct Triangle {
@@ -147,22 +165,39 @@ class MeshDistanceField {
     float a;
     std::uint32_t unused;
   };
+  // One grid of cells, stored per brick of 4x4x4 cells (at = 64 * brick + cell in brick, see
+  // brickIndex): the collision test asks for runs of nearby points, which then mostly hit the
+  // same cache lines, and a brick is the unit filled on demand. Its geometry is fixed at layout;
+  // the members marked mutable are written once per brick, by the thread that fills it, before
+  // `lists` publishes the brick.
   struct Grid {
     Eigen::Vector3d origin = Eigen::Vector3d::Zero();
     double cell = 0;
     double half_diagonal = 0;
     Eigen::Vector3i dims = Eigen::Vector3i::Zero();
-    std::vector<std::uint32_t> offsets;  // cells + 1 entries into candidates
-    std::vector<Candidate> candidates;
-    // Per cell, the centre's distance to the mesh rounded down to a multiple of
-    // 1 / kDistanceScale mm (0 for cells the inner grid answers), the lower bound's only read.
-    // Stored as 16-bit values in 4x4x4 bricks: the collision test asks for runs of nearby
-    // points, which then mostly hit the same cache lines.
-    std::vector<std::uint16_t> centre_distance;
-    std::vector<CellPlane> planes;  // same layout as centre_distance; fine and middle grids
     Eigen::Vector3i bricks = Eigen::Vector3i::Zero();
     double inv_cell = 0;
     double plane_scale = 0;  // cell / kNormalScale: CellPlane::n back to a normal times the cell
+    // How lists are built: cells inside `inner_box` (the fine grid's bounds) stay empty, as the
+    // finer grid answers there; `refine` and `with_planes` as in fillBrick.
+    Aabb inner_box;
+    bool has_inner = false;
+    bool refine = false;
+    bool with_planes = false;
+
+    // Per brick, 65 offsets into its list storage: cell k's candidates are
+    // [offsets[65 b + k], offsets[65 b + k + 1]).
+    mutable std::vector<std::uint32_t> offsets;
+    // Per cell, the centre's distance to the mesh rounded down to a multiple of
+    // 1 / kDistanceScale mm (0 for cells the inner grid answers), the lower bound's only read.
+    mutable std::vector<std::uint16_t> centre_distance;
+    mutable std::vector<CellPlane> planes;  // fine and middle grids only
+    // Per brick, its candidates once filled (kNoCandidates for a filled brick with none), null
+    // before: the one word a query checks. `claims` decides which thread fills a brick.
+    std::unique_ptr<std::atomic<const Candidate*>[]> lists;
+    std::unique_ptr<std::atomic<std::uint8_t>[]> claims;
+    mutable std::vector<std::unique_ptr<Candidate[]>> filled_here;  // per brick
+    std::vector<Candidate> from_image;  // the bricks read from an image, back to back
 
     static constexpr double kDistanceScale = 64.0;
     static std::size_t brickIndex(int ix, int iy, int iz, const Eigen::Vector3i& bricks) {
@@ -177,6 +212,7 @@ class MeshDistanceField {
     // The cell holding p: f is p in cell units, i the cell's integer corner; false outside.
     bool cellOf(const Eigen::Vector3d& p, Eigen::Vector3d& f, Eigen::Vector3i& i) const {
       f = (p - origin) * inv_cell;
+      // Compared as doubles first: casting an out-of-range or NaN double to int is undefined.
       if (!(f.x() >= 0.0 && f.y() >= 0.0 && f.z() >= 0.0 && f.x() < dims.x() && f.y() < dims.y() &&
             f.z() < dims.z()))
         return false;
@@ -184,48 +220,23 @@ class MeshDistanceField {
                           static_cast<int>(f.z()));
       return true;
     }
-
-    // Any cell gives a valid bound (the distance is 1-Lipschitz), so rounding in the cell
-    // choice is harmless; only the range check matters.
-    bool centreBound(const Eigen::Vector3d& p, double& bound) const {
-      Eigen::Vector3d f;
-      Eigen::Vector3i i;
-      if (!cellOf(p, f, i)) return false;
-      const Eigen::Vector3d c = origin + (i.cast<double>().array() + 0.5).matrix() * cell;
-      const double d =
-          static_cast<double>(centre_distance[brickIndex(i.x(), i.y(), i.z(), bricks)]) *
-              (1.0 / kDistanceScale) -
-          (p - c).norm();
-      bound = d > 0.0 ? d : 0.0;
-      return true;
+    Eigen::Vector3d centreOf(const Eigen::Vector3i& i) const {
+      return origin + (i.cast<double>().array() + 0.5).matrix() * cell;
     }
-    // Only for a grid with planes (fine and middle; false when absent, as dims are then 0):
-    // the larger of the plane and centre bounds.
-    bool planeBound(const Eigen::Vector3d& p, double& bound) const {
-      Eigen::Vector3d f;
-      Eigen::Vector3i i;
-      if (!cellOf(p, f, i)) return false;
-      const Eigen::Vector3d u = f - (i.cast<double>().array() + 0.5).matrix();
-      const std::size_t at = brickIndex(i.x(), i.y(), i.z(), bricks);
-      const CellPlane& plane = planes[at];
-      const double d =
-          static_cast<double>(plane.a) + plane_scale * (static_cast<double>(plane.n[0]) * u.x() +
-                                                        static_cast<double>(plane.n[1]) * u.y() +
-                                                        static_cast<double>(plane.n[2]) * u.z());
-      const double centre =
-          static_cast<double>(plane.centre) * (1.0 / kDistanceScale) - u.norm() * cell;
-      const double best = d > centre ? d : centre;
-      bound = best > 0.0 ? best : 0.0;
-      return true;
-    }
+    std::size_t brickCount() const { return static_cast<std::size_t>(bricks.prod()); }
     std::size_t cellCount() const {
       return static_cast<std::size_t>(dims.x()) * static_cast<std::size_t>(dims.y()) *
              static_cast<std::size_t>(dims.z());
     }
-    bool locate(const Eigen::Vector3d& p, std::size_t& index) const;
-    Eigen::Vector3d centre(std::size_t index) const;
+    // The cell holding p, as closest() assigns cells; false outside.
+    bool locate(const Eigen::Vector3d& p, Eigen::Vector3i& i, std::size_t& at) const;
+    std::uint32_t listBegin(std::size_t at) const { return offsets[at + (at >> 6)]; }
+    std::uint32_t listEnd(std::size_t at) const { return offsets[at + (at >> 6) + 1]; }
     Aabb bounds() const;
   };
+
+  // The list of a filled brick without candidates (all its cells answered by the inner grid).
+  static const Candidate kNoCandidates;
 
   MeshDistanceField() = default;  // for fromBytes
   static void writeGrid(const Grid& grid, ByteWriter& out);
@@ -233,9 +244,57 @@ class MeshDistanceField {
   static Grid readGrid(ByteReader& in, std::size_t triangle_count, bool with_planes);
 
   void buildBvh();
-  // `planes` also fills grid.planes for the cells that get a list (inside an inner grid none do;
-  // queries there are answered by the inner grid first).
-  void fillGrid(Grid& grid, const Grid* inner, bool refine, bool planes, ThreadPool& pool) const;
+  void layout(Grid& grid, double margin, double cell, std::size_t max_cells) const;
+  // Sizes the per-brick arrays of a laid-out grid; no brick is filled.
+  static void allocate(Grid& grid);
+  // Whether a middle or outer grid would pass its memory budget, estimated (deterministically)
+  // from a lattice of its bricks, which are filled on the way.
+  bool overBudget(const Grid& grid, std::size_t max_bytes) const;
+
+  // The brick's candidates, filling it first when no thread has.
+  const Candidate* ensure(const Grid& grid, std::size_t brick) const {
+    const Candidate* list = grid.lists[brick].load(std::memory_order_acquire);
+    return list ? list : fillBrick(grid, brick);
+  }
+  const Candidate* fillBrick(const Grid& grid, std::size_t brick) const;
+  // Builds the brick's lists, centre distances and planes; returns its candidates.
+  const Candidate* buildBrick(const Grid& grid, std::size_t brick) const;
+  std::size_t candidateCount(const Grid& grid) const;
+
+  // Any cell gives a valid bound (the distance is 1-Lipschitz), so rounding in the cell choice
+  // is harmless; only the range check matters.
+  bool centreBound(const Grid& grid, const Eigen::Vector3d& p, double& bound) const {
+    Eigen::Vector3d f;
+    Eigen::Vector3i i;
+    if (!grid.cellOf(p, f, i)) return false;
+    const std::size_t at = Grid::brickIndex(i.x(), i.y(), i.z(), grid.bricks);
+    ensure(grid, at >> 6);
+    const double d = static_cast<double>(grid.centre_distance[at]) * (1.0 / Grid::kDistanceScale) -
+                     (p - grid.centreOf(i)).norm();
+    bound = d > 0.0 ? d : 0.0;
+    return true;
+  }
+  // Only for a grid with planes (fine and middle; false when absent, as dims are then 0): the
+  // larger of the plane and centre bounds.
+  bool planeBound(const Grid& grid, const Eigen::Vector3d& p, double& bound) const {
+    Eigen::Vector3d f;
+    Eigen::Vector3i i;
+    if (!grid.cellOf(p, f, i)) return false;
+    const Eigen::Vector3d u = f - (i.cast<double>().array() + 0.5).matrix();
+    const std::size_t at = Grid::brickIndex(i.x(), i.y(), i.z(), grid.bricks);
+    ensure(grid, at >> 6);
+    const CellPlane& plane = grid.planes[at];
+    const double d =
+        static_cast<double>(plane.a) + grid.plane_scale * (static_cast<double>(plane.n[0]) * u.x() +
+                                                           static_cast<double>(plane.n[1]) * u.y() +
+                                                           static_cast<double>(plane.n[2]) * u.z());
+    const double centre =
+        static_cast<double>(plane.centre) * (1.0 / Grid::kDistanceScale) - u.norm() * grid.cell;
+    const double best = d > centre ? d : centre;
+    bound = best > 0.0 ? best : 0.0;
+    return true;
+  }
+
   struct Near {
     int triangle;
     double distance;
@@ -263,10 +322,13 @@ class MeshDistanceField {
   void bvhNearest(const Eigen::Vector3d& p, double& best2, int& best_triangle) const;
   // Every triangle within distance `radius` of p, with its distance.
   void bvhWithin(const Eigen::Vector3d& p, double radius, std::vector<Near>& out) const;
-  ClosestPointResult queryGrid(const Grid& grid, std::size_t cell, const Eigen::Vector3d& p) const;
-  // The grid whose list closest(p) searches, with its cell; null when the tree answers. Reads the
-  // middle and outer grids' offsets.
-  const Grid* answeringGrid(const Eigen::Vector3d& p, std::size_t& cell) const;
+  ClosestPointResult queryGrid(const Grid& grid, const Candidate* list, std::size_t at,
+                               const Eigen::Vector3i& i, const Eigen::Vector3d& p) const;
+  // The grid whose list closest(p) searches, with the brick's list, the cell's index `at` and its
+  // integer corner i; null when the tree answers.
+  // `fill` false: null also when the answering brick is not filled yet.
+  const Grid* answeringGrid(const Eigen::Vector3d& p, bool fill, const Candidate*& list,
+                            std::size_t& at, Eigen::Vector3i& i) const;
 
   std::vector<Triangle> triangles_;
   std::vector<Aabb> triangle_boxes_;

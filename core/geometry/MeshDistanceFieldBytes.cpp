@@ -1,7 +1,9 @@
 // MeshDistanceField's byte image for the build cache: every member in order, then, on reading,
 // the checks that make a damaged image an error instead of an out-of-bounds read.
+#include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "core/cache/ByteStream.h"
 #include "core/geometry/MeshDistanceField.h"
@@ -10,7 +12,7 @@ namespace evograsp {
 
 namespace {
 
-constexpr std::uint32_t kImageTag = 0x4d44461u;  // "MDF" and a layout revision
+constexpr std::uint32_t kImageTag = 0x4d44462u;  // "MDF" and a layout revision
 // Far above any grid the budgets allow, far below an overflowing cell count.
 constexpr int kMaxDim = 1 << 16;
 constexpr std::size_t kMaxCells = std::size_t{1} << 32;
@@ -32,10 +34,32 @@ void MeshDistanceField::writeGrid(const Grid& g, ByteWriter& out) {
   out.value(g.bricks);
   out.value(g.inv_cell);
   out.value(g.plane_scale);
-  out.array(g.offsets);
-  out.array(g.candidates);
-  out.array(g.centre_distance);
-  out.array(g.planes);
+  // The bricks filled at this moment; the per-cell arrays of the others, which a concurrent fill
+  // may be writing, are written as zeros.
+  const std::size_t n = g.brickCount();
+  std::vector<std::uint8_t> filled(n, 0);
+  std::vector<std::uint32_t> offsets(65 * n, 0);
+  std::vector<Candidate> candidates;
+  std::vector<std::uint16_t> centre(64 * n, 0);
+  std::vector<CellPlane> planes(g.planes.size(), CellPlane{});
+  for (std::size_t b = 0; b < n; ++b) {
+    const Candidate* list = g.lists[b].load(std::memory_order_acquire);
+    if (!list) continue;
+    filled[b] = 1;
+    std::copy_n(g.offsets.begin() + static_cast<std::ptrdiff_t>(65 * b), 65,
+                offsets.begin() + static_cast<std::ptrdiff_t>(65 * b));
+    candidates.insert(candidates.end(), list, list + g.offsets[65 * b + 64]);
+    std::copy_n(g.centre_distance.begin() + static_cast<std::ptrdiff_t>(64 * b), 64,
+                centre.begin() + static_cast<std::ptrdiff_t>(64 * b));
+    if (!planes.empty())
+      std::copy_n(g.planes.begin() + static_cast<std::ptrdiff_t>(64 * b), 64,
+                  planes.begin() + static_cast<std::ptrdiff_t>(64 * b));
+  }
+  out.array(filled);
+  out.array(offsets);
+  out.array(candidates);
+  out.array(centre);
+  out.array(planes);
 }
 
 MeshDistanceField::Grid MeshDistanceField::readGrid(ByteReader& in, std::size_t triangle_count,
@@ -48,17 +72,21 @@ MeshDistanceField::Grid MeshDistanceField::readGrid(ByteReader& in, std::size_t 
   g.bricks = in.value<Eigen::Vector3i>();
   g.inv_cell = in.value<double>();
   g.plane_scale = in.value<double>();
+  std::vector<std::uint8_t> filled;
+  std::vector<Candidate> candidates;
+  in.array(filled);
   in.array(g.offsets);
-  in.array(g.candidates);
+  in.array(candidates);
   in.array(g.centre_distance);
   in.array(g.planes);
 
   check((g.dims.array() >= 0).all() && (g.dims.array() <= kMaxDim).all(), "grid dimensions");
   if (g.dims.x() == 0) {
     // An absent grid (Grid{}): nothing may read it, so nothing may be in it.
-    check(
-        g.offsets.empty() && g.candidates.empty() && g.centre_distance.empty() && g.planes.empty(),
-        "an absent grid with contents");
+    check(g.bricks.isZero() && filled.empty() && g.offsets.empty() && candidates.empty() &&
+              g.centre_distance.empty() && g.planes.empty(),
+          "an absent grid with contents");
+    allocate(g);
     return g;
   }
   check((g.dims.array() > 0).all(), "grid dimensions");
@@ -66,20 +94,42 @@ MeshDistanceField::Grid MeshDistanceField::readGrid(ByteReader& in, std::size_t 
             std::isfinite(g.inv_cell) && g.inv_cell > 0.0 && std::isfinite(g.half_diagonal) &&
             std::isfinite(g.plane_scale),
         "grid geometry");
-  const std::size_t cells = g.cellCount();
-  check(cells < kMaxCells, "cell count");
+  check(g.cellCount() < kMaxCells, "cell count");
   check(g.bricks == ((g.dims.array() + 3) / 4).matrix(), "brick layout");
-  check(g.offsets.size() == cells + 1 && g.offsets.front() == 0 &&
-            g.offsets.back() == g.candidates.size(),
-        "cell list offsets");
-  for (std::size_t i = 0; i < cells; ++i) check(g.offsets[i] <= g.offsets[i + 1], "cell lists");
-  for (const Candidate& c : g.candidates)
+  const std::size_t n = g.brickCount();
+  check(filled.size() == n && g.offsets.size() == 65 * n, "brick list offsets");
+  std::size_t total = 0;
+  for (std::size_t b = 0; b < n; ++b) {
+    const std::uint32_t* o = g.offsets.data() + 65 * b;
+    check(filled[b] <= 1 && o[0] == 0, "brick lists");
+    for (int k = 0; k < 64; ++k) check(o[k] <= o[k + 1], "cell lists");
+    check(filled[b] || o[64] == 0, "an unfilled brick with lists");
+    total += o[64];
+  }
+  check(total == candidates.size(), "candidate count");
+  for (const Candidate& c : candidates)
     check(c.triangle >= 0 && static_cast<std::size_t>(c.triangle) < triangle_count &&
               c.feature >= -1 && c.feature <= 5,
           "candidate triangle or feature");
-  const std::size_t brick_cells = 64 * static_cast<std::size_t>(g.bricks.prod());
-  check(g.centre_distance.size() == brick_cells, "centre distances");
-  check(g.planes.size() == (with_planes ? brick_cells : 0), "cell planes");
+  check(g.centre_distance.size() == 64 * n, "centre distances");
+  check(g.planes.size() == (with_planes ? 64 * n : 0), "cell planes");
+  g.with_planes = with_planes;
+
+  // allocate() would clear the arrays just read.
+  g.lists = std::make_unique<std::atomic<const Candidate*>[]>(n);
+  g.claims = std::make_unique<std::atomic<std::uint8_t>[]>(n);
+  g.filled_here.resize(n);
+  g.from_image = std::move(candidates);
+  std::size_t next = 0;
+  for (std::size_t b = 0; b < n; ++b) {
+    const std::uint32_t size = g.offsets[65 * b + 64];
+    const Candidate* list = !filled[b]  ? nullptr
+                            : size == 0 ? &kNoCandidates
+                                        : g.from_image.data() + next;
+    next += size;
+    g.lists[b].store(list, std::memory_order_relaxed);
+    g.claims[b].store(filled[b], std::memory_order_relaxed);
+  }
   return g;
 }
 
@@ -131,6 +181,13 @@ std::unique_ptr<MeshDistanceField> MeshDistanceField::fromBytes(ByteReader& in) 
   f->mid_ = readGrid(in, n, true);
   f->coarse_ = readGrid(in, n, false);
   check(f->fine_.dims.x() > 0, "no fine grid");
+  // How the outer grids fill the bricks not in the image follows from the fine grid, as in the
+  // constructor.
+  for (Grid* outer : {&f->mid_, &f->coarse_}) {
+    outer->has_inner = true;
+    outer->inner_box = f->fine_.bounds();
+  }
+  f->coarse_.refine = true;
   check(in.remaining() == 0, "trailing bytes");
   return f;
 }

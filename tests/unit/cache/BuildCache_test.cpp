@@ -90,6 +90,42 @@ TEST(MeshDistanceFieldImage, DoesNotDependOnTheThreadCount) {
             imageOf(MeshDistanceField(mesh, smallOptions(), &three)));
 }
 
+// A brick filled on first query equals the same brick filled by the constructor, so a field
+// filled on demand answers as the one filled at once, and is the same field once complete.
+TEST(MeshDistanceFieldImage, FilledOnDemandEqualsFilledAtOnce) {
+  const TriangleMesh mesh = sphereMesh();
+  const MeshDistanceField now(mesh, smallOptions());
+  const MeshDistanceField lazy(mesh, smallOptions(), nullptr, FieldFill::OnDemand);
+  EXPECT_TRUE(now.complete());
+  EXPECT_FALSE(lazy.complete());
+  const std::size_t at_start = lazy.filledBrickCount();
+  // Only the budget's sample of the middle and outer grids (27 bricks each at most).
+  EXPECT_LE(at_start, 54u);
+  expectSameAnswers(now, lazy);
+  EXPECT_GT(lazy.filledBrickCount(), at_start);
+  EXPECT_LT(lazy.filledBrickCount(), now.filledBrickCount());
+  lazy.fillAll();
+  EXPECT_TRUE(lazy.complete());
+  EXPECT_EQ(imageOf(lazy), imageOf(now));
+}
+
+// An image of a partly filled field holds the bricks filled so far; the reader fills the rest
+// on demand and ends with the whole field.
+TEST(MeshDistanceFieldImage, PartlyFilledImagesRoundTripAndFillTheRest) {
+  const TriangleMesh mesh = sphereMesh();
+  const MeshDistanceField now(mesh, smallOptions());
+  const MeshDistanceField lazy(mesh, smallOptions(), nullptr, FieldFill::OnDemand);
+  for (int i = 0; i < 50; ++i) lazy.closest(Eigen::Vector3d(5 + i, -3, 40 + 0.5 * i));
+  const std::vector<std::uint8_t> partial = imageOf(lazy);
+  ByteReader in(partial.data(), partial.size());
+  const auto decoded = MeshDistanceField::fromBytes(in);
+  EXPECT_EQ(imageOf(*decoded), partial);
+  EXPECT_EQ(decoded->filledBrickCount(), lazy.filledBrickCount());
+  expectSameAnswers(now, *decoded);
+  decoded->fillAll();
+  EXPECT_EQ(imageOf(*decoded), imageOf(now));
+}
+
 TEST(MeshDistanceFieldImage, EveryTruncationIsRefused) {
   const std::vector<std::uint8_t> image = imageOf(MeshDistanceField(sphereMesh(), smallOptions()));
   for (std::size_t length = 0; length < image.size(); length += 1 + length / 3) {
@@ -183,6 +219,17 @@ TEST_F(CachedField, DamagedFilesAreRebuiltWithANote) {
     EXPECT_NE(notes.str().find("rebuilding"), std::string::npos) << d.what;
     EXPECT_EQ(readAll(file()), good) << d.what << ": the rebuild replaces the file";
   }
+}
+
+// A field filled on demand is never stored (that would fill it), but reads a stored one.
+TEST_F(CachedField, OnDemandReadsTheCacheButDoesNotWriteIt) {
+  const auto lazy = cachedDistanceField(mesh, smallOptions(), &cache, nullptr, FieldFill::OnDemand);
+  EXPECT_FALSE(lazy->complete());
+  EXPECT_FALSE(fs::exists(file()));
+  EXPECT_EQ(viaCache(), fresh);
+  const auto read = cachedDistanceField(mesh, smallOptions(), &cache, nullptr, FieldFill::OnDemand);
+  EXPECT_TRUE(read->complete());
+  EXPECT_EQ(imageOf(*read), fresh);
 }
 
 TEST_F(CachedField, ADisabledCacheWritesNothing) {

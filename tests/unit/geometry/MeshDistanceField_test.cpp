@@ -296,6 +296,33 @@ TEST(MeshDistanceField, ConcurrentQueriesAgree) {
   for (std::size_t i = 0; i < points.size(); ++i) ASSERT_EQ(a[i], b[i]);
 }
 
+// Three threads meet unfilled bricks together; each brick is filled by one of them, and every
+// answer equals the field filled at once.
+TEST(MeshDistanceField, ConcurrentQueriesFillBricksOnDemandAlike) {
+  const TriangleMesh torus = makeTorus(40, 15, 32, 16);
+  const MeshDistanceField now(torus);
+  const MeshDistanceField lazy(torus, {}, nullptr, FieldFill::OnDemand);
+  std::vector<Vector3d> points;
+  std::mt19937 rng(6);
+  // A prime count, so that every stride below visits every point.
+  for (int i = 0; i < 2999; ++i) points.push_back(uniformIn(rng, grown(boundingBox(torus), 60)));
+  std::vector<std::vector<double>> got(3, std::vector<double>(points.size()));
+  std::vector<std::thread> threads;
+  for (std::size_t t = 0; t < 3; ++t)
+    threads.emplace_back([&, t] {
+      // Each in its own order, so that they collide on bricks at different moments.
+      for (std::size_t k = 0; k < points.size(); ++k) {
+        const std::size_t i = (k * (2 * t + 1) + 977 * t) % points.size();
+        got[t][i] = lazy.distance(points[i]) + lazy.tightLowerBound(points[i]);
+      }
+    });
+  for (std::thread& thread : threads) thread.join();
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const double expected = now.distance(points[i]) + now.tightLowerBound(points[i]);
+    for (std::size_t t = 0; t < 3; ++t) ASSERT_EQ(got[t][i], expected) << i;
+  }
+}
+
 TEST(MeshDistanceField, RejectsBadInput) {
   const TriangleMesh cube = makeBox({0, 0, 0}, {1, 1, 1});
   EXPECT_THROW(MeshDistanceField(TriangleMesh{}), InvalidArgument);

@@ -14,6 +14,8 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 option(EVOGRASP_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(EVOGRASP_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
 option(EVOGRASP_WERROR "Treat warnings as errors" OFF)
+# Multiplies every test timeout: sanitized builds (scripts/sanitize.sh) run several times slower.
+set(EVOGRASP_TEST_TIMEOUT_SCALE 1 CACHE STRING "Factor applied to the test timeouts")
 
 # Warnings for our own code only; third-party headers come in as SYSTEM includes.
 add_library(evograsp_warnings INTERFACE)

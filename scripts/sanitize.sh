@@ -12,6 +12,7 @@ build=${EVOGRASP_SANITIZE_BUILD:-build-asan}
 sanitizers="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
 
 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DEVOGRASP_BUILD_BENCHMARKS=OFF \
+  -DEVOGRASP_TEST_TIMEOUT_SCALE=4 \
   -DCMAKE_CXX_FLAGS="$sanitizers" -DCMAKE_EXE_LINKER_FLAGS="$sanitizers" \
   -DCMAKE_SHARED_LINKER_FLAGS="$sanitizers" >/dev/null
 cmake --build "$build" -j2

@@ -20,6 +20,7 @@ target_link_libraries(evograsp_test_pch PRIVATE evograsp_core evograsp_warnings 
 target_precompile_headers(evograsp_test_pch PRIVATE <gtest/gtest.h> <Eigen/Core> <Eigen/Geometry>
                           <vector> <string> <filesystem> <random>)
 
+math(EXPR evograsp_test_timeout "600 * ${EVOGRASP_TEST_TIMEOUT_SCALE}")
 foreach(src ${EVOGRASP_TEST_SOURCES})
   get_filename_component(name "${src}" NAME_WE)
   add_executable(${name} "${src}")
@@ -27,5 +28,5 @@ foreach(src ${EVOGRASP_TEST_SOURCES})
                         nlohmann_json::nlohmann_json)
   target_precompile_headers(${name} REUSE_FROM evograsp_test_pch)
   add_dependencies(${name} evograsp-cli)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${evograsp_test_timeout})
 endforeach()

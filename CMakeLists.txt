@@ -72,7 +72,7 @@ add_subdirectory(packaging)
 # tests/ links evograsp_core only; the render tests also need the scene builders and, to draw
 # headless, OSMesa linked directly with the glXGetProcAddress forwarder exported (as for
 # evograsp-cli in app/CMakeLists.txt). The CLI render test decodes PNGs with zlib.
-foreach(render_test GraspScene_test PngWriter_test OffscreenRenderer_test)
+foreach(render_test GraspScene_test PngWriter_test OffscreenRenderer_test PopulationRender_test)
   if(TARGET ${render_test})
     target_link_libraries(${render_test} PRIVATE PkgConfig::OSMESA evograsp_render ZLIB::ZLIB)
     set_target_properties(${render_test} PROPERTIES ENABLE_EXPORTS ON)

@@ -2,6 +2,7 @@
 
 #include <Inventor/SbRotation.h>
 #include <Inventor/SbVec3f.h>
+#include <Inventor/nodes/SoAnnotation.h>
 #include <Inventor/nodes/SoBaseColor.h>
 #include <Inventor/nodes/SoComplexity.h>
 #include <Inventor/nodes/SoCone.h>
@@ -14,6 +15,7 @@
 #include <Inventor/nodes/SoMaterial.h>
 #include <Inventor/nodes/SoOrthographicCamera.h>
 #include <Inventor/nodes/SoRotation.h>
+#include <Inventor/nodes/SoScale.h>
 #include <Inventor/nodes/SoSeparator.h>
 #include <Inventor/nodes/SoShapeHints.h>
 #include <Inventor/nodes/SoSphere.h>
@@ -39,6 +41,9 @@ constexpr float kArrowLength = 60.0f;
 constexpr float kArrowHeadLength = 14.0f;
 constexpr float kArrowShaftRadius = 1.2f;
 constexpr float kArrowHeadRadius = 3.5f;
+// Elitists are the arrows a user looks for among a hundred others: thicker and longer.
+constexpr float kElitistWidthScale = 2.2f;
+constexpr float kElitistLengthScale = 1.5f;
 constexpr float kContactRadius = 2.5f;
 constexpr double kFrictionConeHeight = 15.0;
 constexpr float kVirtualContactRadius = 1.6f;
@@ -149,9 +154,16 @@ GraspScene::GraspScene(const HandModel& hand, const ObjectModel& object) {
   buildHand(hand);
 
   buildArrowShapes();
+  // The elitists come last, in an annotation: drawn after everything else and over it, so the
+  // hand or the object never hides them.
+  auto* population = new SoSeparator;
   population_ = new SoSeparator;
   population_->setName("population");
-  population_switch_ = makeSwitch(population_, true);
+  population->addChild(population_);
+  elitists_ = new SoAnnotation;
+  elitists_->setName("elitists");
+  population->addChild(elitists_);
+  population_switch_ = makeSwitch(population, true);
   content_->addChild(population_switch_);
 
   auto* contacts = new SoSeparator;
@@ -176,7 +188,7 @@ GraspScene::~GraspScene() {
   root_->unref();
   arrow_shape_->unref();
   arrow_blue_->unref();
-  arrow_red_->unref();
+  elitist_shape_->unref();
 }
 
 void GraspScene::buildObject(const ObjectModel& object) {
@@ -220,9 +232,7 @@ void GraspScene::buildHand(const HandModel& hand) {
 
 void GraspScene::buildArrowShapes() {
   arrow_blue_ = makeMaterial(plainLook({0.12f, 0.3f, 0.95f}));
-  arrow_red_ = makeMaterial(plainLook({0.95f, 0.1f, 0.08f}));
   arrow_blue_->ref();
-  arrow_red_->ref();
   arrow_shape_ = new SoSeparator;
   arrow_shape_->ref();
   // Coin's cylinder and cone stand along +y; the arrow points along the frame's +z.
@@ -247,6 +257,17 @@ void GraspScene::buildArrowShapes() {
   cone->bottomRadius = kArrowHeadRadius;
   cone->height = kArrowHeadLength;
   arrow_shape_->addChild(cone);
+
+  elitist_shape_ = new SoSeparator;
+  elitist_shape_->ref();
+  // Glowing, so that they read as red from any side, lit or not.
+  SoMaterial* glowing = makeMaterial(plainLook({0.95f, 0.1f, 0.08f}));
+  glowing->emissiveColor.setValue(0.75f, 0.05f, 0.03f);
+  elitist_shape_->addChild(glowing);
+  auto* larger = new SoScale;
+  larger->scaleFactor.setValue(kElitistWidthScale, kElitistWidthScale, kElitistLengthScale);
+  elitist_shape_->addChild(larger);
+  elitist_shape_->addChild(arrow_shape_);
 }
 
 void GraspScene::buildOverlay() {
@@ -310,15 +331,21 @@ void GraspScene::setHandColliding(bool colliding) {
 void GraspScene::setPopulation(const std::vector<Eigen::Isometry3d>& approach_frames,
                                const std::vector<int>& elitists) {
   const std::set<int> red(elitists.begin(), elitists.end());
-  population_->removeAllChildren();
+  clearPopulation();
   for (std::size_t i = 0; i < approach_frames.size(); ++i) {
+    const bool elitist = red.count(static_cast<int>(i)) > 0;
     auto* arrow = new SoSeparator;
     auto* t = new SoTransform;
     setPose(t, approach_frames[i]);
     arrow->addChild(t);
-    arrow->addChild(red.count(static_cast<int>(i)) ? arrow_red_ : arrow_blue_);
-    arrow->addChild(arrow_shape_);
-    population_->addChild(arrow);
+    if (elitist) {
+      arrow->addChild(elitist_shape_);
+      elitists_->addChild(arrow);
+    } else {
+      arrow->addChild(arrow_blue_);
+      arrow->addChild(arrow_shape_);
+      population_->addChild(arrow);
+    }
   }
 }
 
@@ -337,6 +364,7 @@ void GraspScene::setPopulation(const SearchSpace& space, const PlanSnapshot& sna
 
 void GraspScene::clearPopulation() {
   population_->removeAllChildren();
+  elitists_->removeAllChildren();
 }
 
 void GraspScene::setPopulationVisible(bool visible) {
@@ -448,16 +476,11 @@ void GraspScene::setLabelPixelSize(float pixels) {
 }
 
 int GraspScene::arrowCount() const {
-  return population_->getNumChildren();
+  return population_->getNumChildren() + elitists_->getNumChildren();
 }
 
 int GraspScene::redArrowCount() const {
-  int n = 0;
-  for (int i = 0; i < population_->getNumChildren(); ++i) {
-    const auto* arrow = static_cast<const SoSeparator*>(population_->getChild(i));
-    if (arrow->getChild(1) == arrow_red_) ++n;
-  }
-  return n;
+  return elitists_->getNumChildren();
 }
 
 // The first child of each group is its shared material, the rest are one node per item.

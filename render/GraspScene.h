@@ -35,7 +35,7 @@ MaterialLook materialLook(const std::string& material_name);
 // cones, virtual contacts and a text label. A view provider in FreeCAD's sense: it owns its
 // nodes and is updated by value from core data; it never reads core state on its own.
 //
-// Layers are separators named "object", "hand", "population", "contact_markers",
+// Layers are separators named "object", "hand", "population", "elitists", "contact_markers",
 // "friction_cones" and "virtual_contacts", so tools and tests can find them with SoSearchAction.
 // The label overlay carries its own camera: a viewer that adopts the first camera it finds
 // should be given content(), not root().
@@ -63,7 +63,8 @@ class GraspScene {
   bool handColliding() const { return hand_colliding_; }
 
   // One arrow per approach frame (base at its origin, along its +z); indices listed in
-  // `elitists` are drawn red. Indices outside the population are ignored.
+  // `elitists` are drawn red, larger and over everything else (the "elitists" annotation).
+  // Indices outside the population are ignored.
   void setPopulation(const std::vector<Eigen::Isometry3d>& approach_frames,
                      const std::vector<int>& elitists);
   // The same from a planner snapshot, through the space's approach-pose mapping.
@@ -121,7 +122,8 @@ class GraspScene {
   SoSeparator* population_ = nullptr;
   SoSeparator* arrow_shape_ = nullptr;  // shared by every arrow (a DAG, not copies)
   SoMaterial* arrow_blue_ = nullptr;
-  SoMaterial* arrow_red_ = nullptr;
+  SoSeparator* elitist_shape_ = nullptr;  // glowing red, enlarged arrow_shape_
+  SoSeparator* elitists_ = nullptr;       // an SoAnnotation after population_
 
   SoSeparator* contact_markers_ = nullptr;
   SoSwitch* cones_switch_ = nullptr;

@@ -7,7 +7,8 @@ set -euo pipefail
 build="${BUILD_DIR:-build}"
 
 if [ -n "${DISPLAY:-}" ] && [ -x "$build/app/evograsp" ]; then
-  exec "$build/app/evograsp" --hand barrett --object glass "$@"
+  # Planning starts at once, so that a newcomer watches the population converge.
+  exec "$build/app/evograsp" --hand barrett --object glass --plan "$@"
 fi
 
 echo "run-main: no display (DISPLAY is unset); planning headless instead" >&2

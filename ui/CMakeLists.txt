@@ -10,6 +10,7 @@ add_library(evograsp_ui STATIC
   MainWindow.cpp
   ModelChooser.cpp
   PerformanceChart.cpp
+  PlanProgressText.cpp
   PlanRunner.cpp
   PlannerDialog.cpp
   PlannerSettings.cpp

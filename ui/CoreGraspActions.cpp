@@ -16,6 +16,7 @@ FinalGrasp run(const GraspProblem& problem, const Eigen::Isometry3d& X_OH,
   FinalGrasp g;
   g.X_OH = f.grasp.X_OH;
   g.dofs = f.grasp.dofs;
+  g.joint_values = f.grasp.joint_values;
   g.contacts = f.contacts;
   g.force_closure = f.quality.force_closure;
   g.epsilon = f.quality.epsilon;

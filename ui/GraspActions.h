@@ -22,6 +22,9 @@ inline constexpr const char* kNeedsFinalGrasp = "needs the final-grasp module";
 struct FinalGrasp {
   Eigen::Isometry3d X_OH = Eigen::Isometry3d::Identity();  // after the approach
   Eigen::VectorXd dofs;                                    // after closing
+  // The closed posture: breakaway joints stop apart from their DOF, so the DOFs alone would put
+  // a blocked link into the object.
+  Eigen::VectorXd joint_values;
   std::vector<GraspContact> contacts;
   bool force_closure = false;
   double epsilon = 0.0;

@@ -26,6 +26,7 @@
 #include <QTimer>
 #include <QToolBar>
 #include <QVBoxLayout>
+#include <algorithm>
 
 #include "core/Errors.h"
 #include "core/io/HandLoader.h"
@@ -36,6 +37,7 @@
 #include "render/GraspScene.h"
 #include "ui/EigengraspDialog.h"
 #include "ui/ModelChooser.h"
+#include "ui/PlanProgressText.h"
 #include "ui/PlannerDialog.h"
 #include "ui/ProblemLoader.h"
 #include "ui/Session.h"
@@ -96,6 +98,7 @@ MainWindow::MainWindow(std::unique_ptr<GraspActions> grasp_actions, QWidget* par
   setWindowTitle(tr("EvoGrasp"));
   initSoQtOnce(this);
   restoreDefaultErrorReporter();
+  restoreDefaultConfirmer();
 
   auto* central = new QWidget(this);
   auto* layout = new QVBoxLayout(central);
@@ -129,14 +132,7 @@ MainWindow::MainWindow(std::unique_ptr<GraspActions> grasp_actions, QWidget* par
     if (scene_) scene_->clearPopulation();
     updateLabel();
   });
-  connect(planner_, &PlannerDialog::planFinished, this, [this](const PlanResult& r) {
-    updateLabel(tr("%1: %2 evaluations, best %3")
-                    .arg(QString::fromStdString(r.planner))
-                    .arg(r.evaluations)
-                    .arg(r.best.empty() ? QStringLiteral("—") : QString::number(r.best[0].energy)));
-    // As GraspIt! does after a plan, show the best pre-grasp.
-    if (!r.best.empty()) planner_->bestTable()->selectRow(0);
-  });
+  connect(planner_, &PlannerDialog::planFinished, this, &MainWindow::onPlanFinished);
   connect(planner_, &PlannerDialog::planFailed, this,
           [this](const QString& message) { report(tr("Planning failed"), message); });
   connect(planner_, &PlannerDialog::executeGraspRequested, this,
@@ -293,6 +289,16 @@ void MainWindow::setErrorReporter(ErrorReporter reporter) {
   reporter_ = std::move(reporter);
 }
 
+void MainWindow::restoreDefaultConfirmer() {
+  confirmer_ = [this](const QString& title, const QString& question) {
+    QMessageBox box(QMessageBox::Question, title, question, QMessageBox::Yes | QMessageBox::No,
+                    this);
+    box.setObjectName("confirmBox");
+    box.setDefaultButton(QMessageBox::No);
+    return box.exec() == QMessageBox::Yes;
+  };
+}
+
 void MainWindow::restoreDefaultErrorReporter() {
   reporter_ = [this](const QString& title, const QString& message) {
     QMessageBox box(QMessageBox::Warning, title, message, QMessageBox::Ok, this);
@@ -325,7 +331,19 @@ void MainWindow::openObjectInBackground(const QString& spec) {
     statusBar()->showMessage(tr("Still loading; try again when it is done"), 5000);
 }
 
+bool MainWindow::mayReplaceRun() {
+  if (!planner_->running()) return true;
+  return confirmer_(tr("A plan is running"),
+                    tr("Loading another model stops the plan that is running; its results so "
+                       "far stay in the best list only until the new model is in. Load anyway?"));
+}
+
+void MainWindow::setConfirmer(Confirmer confirmer) {
+  confirmer_ = std::move(confirmer);
+}
+
 bool MainWindow::openProblem(const QString& hand_spec, const QString& object_spec) {
+  if (!mayReplaceRun()) return false;
   const ProblemRequest request{canonicalSpec(hand_spec), canonicalSpec(object_spec), problem_,
                                hand_spec_, object_spec_};
   std::shared_ptr<const GraspProblem> problem;
@@ -341,6 +359,7 @@ bool MainWindow::openProblem(const QString& hand_spec, const QString& object_spe
 }
 
 bool MainWindow::openProblemInBackground(const QString& hand_spec, const QString& object_spec) {
+  if (!mayReplaceRun()) return false;
   if (!loader_->start({canonicalSpec(hand_spec), canonicalSpec(object_spec), problem_, hand_spec_,
                        object_spec_}))
     return false;
@@ -409,10 +428,28 @@ void MainWindow::setHandState(const std::vector<double>& state) {
 }
 
 void MainWindow::setHandPose(const Eigen::Isometry3d& X_OH, const Eigen::VectorXd& dofs) {
+  placeHand(X_OH, dofs, nullptr);
+}
+
+void MainWindow::setHandJoints(const Eigen::Isometry3d& X_OH, const Eigen::VectorXd& dofs,
+                               const Eigen::VectorXd& joint_values) {
+  placeHand(X_OH, dofs, &joint_values);
+}
+
+void MainWindow::placeHand(const Eigen::Isometry3d& X_OH, const Eigen::VectorXd& dofs,
+                           const Eigen::VectorXd* joint_values) {
   if (!problem_ || dofs.size() != problem_->hand().dofCount()) return;
+  if (joint_values &&
+      joint_values->size() != static_cast<Eigen::Index>(problem_->hand().joints.size()))
+    return;
   X_OH_ = X_OH;
   dofs_ = dofs;
-  const Evaluation e = evaluatePose(*problem_, X_OH_, dofs_, *scratch_);
+  // ε and ν belong to one final grasp: any other placement clears them.
+  scene_->clearContacts();
+  quality_->setText(tr("ε = —   ν = —"));
+  const Evaluation e = joint_values
+                           ? evaluateJoints(*problem_, X_OH_, dofs_, *joint_values, *scratch_)
+                           : evaluatePose(*problem_, X_OH_, dofs_, *scratch_);
   const auto& X_HL = scratch_->hand.X_HL;  // filled by evaluatePose's forward kinematics
   scene_->setHand(X_OH_, X_HL);
   scene_->setVirtualContactsFromHand(X_OH_, X_HL);
@@ -465,10 +502,40 @@ void MainWindow::setDraggerActive(bool active) {
 void MainWindow::onProgress(const PlanProgress& p) {
   if (!scene_ || !problem_) return;
   scene_->setPopulation(problem_->space(), p.snapshot);
-  updateLabel(tr("generation %1, %2 evaluations, best %3")
-                  .arg(p.snapshot.generation)
-                  .arg(p.snapshot.evaluations)
+  // The solid hand follows the search: it shows the best pre-grasp so far.
+  if (!p.snapshot.best.empty() && p.snapshot.best.front().state != followed_state_) {
+    followed_state_ = p.snapshot.best.front().state;
+    setHandState(followed_state_);
+  }
+  updateLabel(tr("%1, %2 evaluations, best %3")
+                  .arg(planner_->readout(p.snapshot).counter)
+                  .arg(groupedNumber(p.snapshot.evaluations))
                   .arg(p.snapshot.best_energy, 0, 'g', 6));
+}
+
+void MainWindow::onPlanFinished(const PlanResult& r) {
+  followed_state_.clear();
+  // As GraspIt! does after a plan, show the best pre-grasp; then, when the plan closed one into
+  // force closure, the best such final grasp, closed, with its contacts.
+  if (!r.best.empty()) planner_->bestTable()->selectRow(0);
+  const auto closure =
+      std::find_if(r.final_grasps.begin(), r.final_grasps.end(),
+                   [](const RankedFinalGrasp& g) { return g.grasp.quality.force_closure; });
+  if (closure != r.final_grasps.end()) {
+    FinalGrasp shown;
+    shown.X_OH = closure->grasp.grasp.X_OH;
+    shown.dofs = closure->grasp.grasp.dofs;
+    shown.joint_values = closure->grasp.grasp.joint_values;
+    shown.contacts = closure->grasp.contacts;
+    shown.force_closure = true;
+    shown.epsilon = closure->grasp.quality.epsilon;
+    shown.volume = closure->grasp.quality.volume;
+    showFinalGrasp(shown);
+  }
+  const QString done = planner_->finishText(r);
+  updateLabel(closure == r.final_grasps.end()
+                  ? tr("%1; no final grasp in force closure").arg(done)
+                  : tr("%1\nbest final grasp: %2").arg(done, quality_->text()));
 }
 
 void MainWindow::updateLabel(const QString& extra) {
@@ -479,7 +546,10 @@ void MainWindow::updateLabel(const QString& extra) {
 }
 
 void MainWindow::showFinalGrasp(const FinalGrasp& g) {
-  setHandPose(g.X_OH, g.dofs);
+  if (g.joint_values.size() > 0)
+    setHandJoints(g.X_OH, g.dofs, g.joint_values);
+  else
+    setHandPose(g.X_OH, g.dofs);
   scene_->setContacts(g.contacts);
   const QString quality =
       g.force_closure ? tr("ε = %1   ν = %2").arg(g.epsilon, 0, 'g', 4).arg(g.volume, 0, 'g', 4)

@@ -11,6 +11,7 @@
 
 #include "core/evaluation/GraspProblem.h"
 #include "core/evaluation/PreGraspEvaluator.h"
+#include "core/planners/PlanTypes.h"
 #include "ui/GraspActions.h"
 
 class QAction;
@@ -52,8 +53,14 @@ class MainWindow final : public QMainWindow {
 
   void setErrorReporter(ErrorReporter reporter);
   void restoreDefaultErrorReporter();
+  // Asked before a load would stop a running plan; true goes ahead. The default is a Yes/No
+  // QMessageBox named "confirmBox" whose default answer is No.
+  using Confirmer = std::function<bool(const QString& title, const QString& question)>;
+  void setConfirmer(Confirmer confirmer);
+  void restoreDefaultConfirmer();
 
   // A built-in name or a file. On failure the error is reported and the scene stays as it was.
+  // During a plan the confirmer is asked first; "no" keeps the plan and loads nothing (false).
   bool openHand(const QString& name_or_path);
   bool openObject(const QString& name_or_path);
   bool openProblem(const QString& hand, const QString& object);
@@ -78,6 +85,9 @@ class MainWindow final : public QMainWindow {
   // Puts the hand in a pre-grasp (thesis chromosome) or at a placement, updating its colour.
   void setHandState(const std::vector<double>& state);
   void setHandPose(const Eigen::Isometry3d& X_OH, const Eigen::VectorXd& dofs);
+  // A closed grasp's posture: its joint values, not those its DOFs would give.
+  void setHandJoints(const Eigen::Isometry3d& X_OH, const Eigen::VectorXd& dofs,
+                     const Eigen::VectorXd& joint_values);
   const Eigen::Isometry3d& handPose() const { return X_OH_; }
   const Eigen::VectorXd& handDofs() const { return dofs_; }
   bool handColliding() const { return colliding_; }
@@ -122,15 +132,22 @@ class MainWindow final : public QMainWindow {
   void rememberRecent(const QString& key, const QString& spec);
   void fillRecentMenu();
   void onProgress(const PlanProgress& progress);
+  void onPlanFinished(const PlanResult& result);
+  bool mayReplaceRun();
   void onDragged();
   void syncDragger();
   void setDraggerActive(bool active);
   void updateLabel(const QString& extra = {});
+  // Shared by setHandPose and setHandJoints: `joint_values` null derives them from the DOFs.
+  void placeHand(const Eigen::Isometry3d& X_OH, const Eigen::VectorXd& dofs,
+                 const Eigen::VectorXd* joint_values);
   void showFinalGrasp(const FinalGrasp& grasp);
   static void draggerMoved(void* self, SoDragger* dragger);
 
   std::unique_ptr<GraspActions> grasp_actions_;
   ErrorReporter reporter_;
+  Confirmer confirmer_;
+  std::vector<double> followed_state_;  // the best state the hand shows during a run
 
   std::shared_ptr<const GraspProblem> problem_;
   std::unique_ptr<EvaluationScratch> scratch_;  // GUI-thread evaluations (collision colour)

@@ -24,7 +24,7 @@ PerformanceChart::PerformanceChart(QWidget* parent)
   offline_->setName(tr("off-line performance"));
   x_->setTitleText(tr("evaluations"));
   x_->setLabelFormat("%.0f");
-  y_->setTitleText(tr("energy"));
+  y_->setTitleText(tr("energy (lower is better)"));
   chart->addAxis(x_, Qt::AlignBottom);
   chart->addAxis(y_, Qt::AlignLeft);
   for (QLineSeries* s : {best_, online_, offline_}) {
@@ -43,7 +43,9 @@ void PerformanceChart::clear() {
   for (QLineSeries* s : {best_, online_, offline_}) s->clear();
   empty_ = true;
   x_max_ = 0.0;
-  x_->setRange(0, 1);
+  // Whole evaluation counts on the ticks even before the first point (0..1 would read
+  // "0 0 1 1 1").
+  x_->setRange(0, 100);
   y_->setRange(0, 1);
 }
 
@@ -69,13 +71,22 @@ void PerformanceChart::append(const PerformanceCurves& c) {
   best_->append(best);
   online_->append(online);
   offline_->append(offline);
-  x_->setRange(0, std::max(1.0, x_max_));
+  x_->setRange(0, std::max(100.0, x_max_));
+  x_->applyNiceNumbers();
   const double pad = std::max(1e-9, 0.05 * (y_max_ - y_min_));
   y_->setRange(y_min_ - pad, y_max_ + pad);
 }
 
 int PerformanceChart::pointCount() const {
   return best_->count();
+}
+
+int PerformanceChart::onlinePointCount() const {
+  return online_->count();
+}
+
+QString PerformanceChart::energyAxisTitle() const {
+  return y_->titleText();
 }
 
 }  // namespace evograsp::ui

@@ -26,6 +26,8 @@ class PerformanceChart final : public QtCharts::QChartView {
     append(curves);
   }
   int pointCount() const;
+  int onlinePointCount() const;
+  QString energyAxisTitle() const;
 
  private:
   QtCharts::QLineSeries* best_;

@@ -18,9 +18,16 @@ class PlanRunner::Observer final : public PlanObserver {
   void onSnapshot(const PlanSnapshot& s) override {
     for (const CurvePoint& p : s.new_points) curves_.append(p);
     last_ = s;
+    last_.elapsed_s -= paused_s_;
     {
       std::unique_lock<std::mutex> lock(runner_.mutex_);
-      runner_.resume_.wait(lock, [&] { return !runner_.paused_ || runner_.stop_.stopRequested(); });
+      if (runner_.paused_) {
+        const auto paused_at = std::chrono::steady_clock::now();
+        runner_.resume_.wait(lock,
+                             [&] { return !runner_.paused_ || runner_.stop_.stopRequested(); });
+        paused_s_ +=
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - paused_at).count();
+      }
     }
     const auto now = std::chrono::steady_clock::now();
     if (now - last_report_ < std::chrono::milliseconds(1000 / kMaxReportsPerSecond)) return;
@@ -45,6 +52,8 @@ class PlanRunner::Observer final : public PlanObserver {
     return p;
   }
   bool seenAny() const { return !curves_.best.empty(); }
+  // Time spent paused, which the planner's clock counts and a user does not.
+  double pausedSeconds() const { return paused_s_; }
 
  private:
   PlanRunner& runner_;
@@ -53,6 +62,7 @@ class PlanRunner::Observer final : public PlanObserver {
   std::size_t sent_ = 0;
   PlanSnapshot last_;
   std::chrono::steady_clock::time_point last_report_{};
+  double paused_s_ = 0.0;
 };
 
 PlanRunner::PlanRunner(QObject* parent) : QObject(parent) {
@@ -115,6 +125,7 @@ void PlanRunner::run(std::shared_ptr<const GraspProblem> problem, PlannerSetting
   try {
     // The same request and the same core entry point as `evograsp-cli plan`.
     outcome.result = plan(*problem, settings.request(), &observer, &stop_);
+    outcome.result->seconds = std::max(0.0, outcome.result->seconds - observer.pausedSeconds());
   } catch (const std::exception& e) {
     outcome.error = e.what();
   }

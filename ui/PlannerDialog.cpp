@@ -8,7 +8,9 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QLocale>
+#include <QProgressBar>
 #include <QPushButton>
+#include <QSettings>
 #include <QStandardItemModel>
 #include <QTableWidget>
 #include <QThread>
@@ -20,11 +22,15 @@
 #include "core/cache/BuildCache.h"
 #include "ui/GraspActions.h"
 #include "ui/PerformanceChart.h"
+#include "ui/PlanProgressText.h"
 #include "ui/ValidatedField.h"
 
 namespace evograsp::ui {
 
 namespace {
+
+// The dialog's last settings, as a session stores them.
+const char* kLastSettings = "planner/last";
 
 QString number(double x, int precision = 6) {
   return std::isfinite(x) ? QLocale::c().toString(x, 'g', precision) : QStringLiteral("—");
@@ -59,6 +65,7 @@ PlannerDialog::PlannerDialog(QWidget* parent) : QDialog(parent), runner_(new Pla
   connect(runner_, &PlanRunner::finished, this, &PlannerDialog::onFinished);
   connect(runner_, &PlanRunner::failed, this, &PlannerDialog::onFailed);
   restoreThesisDefaults();
+  restoreLastSettings();
   updateControls();
 }
 
@@ -203,23 +210,32 @@ void PlannerDialog::buildUi() {
 
   auto* progress = new QGroupBox(tr("Progress"));
   auto* progress_form = new QFormLayout(progress);
-  const auto readout = [](const char* name) {
+  const auto readoutLabel = [](const char* name) {
     auto* l = new QLabel(QStringLiteral("—"));
     l->setObjectName(name);
     l->setTextInteractionFlags(Qt::TextSelectableByMouse);
     return l;
   };
-  generation_ = readout("generationLabel");
-  evaluations_done_ = readout("evaluationsLabel");
-  best_energy_ = readout("bestEnergyLabel");
-  elapsed_ = readout("elapsedLabel");
-  illegal_ = readout("illegalRepeatsLabel");
-  status_ = readout("statusLabel");
+  generation_ = readoutLabel("generationLabel");
+  evaluations_done_ = readoutLabel("evaluationsLabel");
+  best_energy_ = readoutLabel("bestEnergyLabel");
+  elapsed_ = readoutLabel("elapsedLabel");
+  illegal_ = readoutLabel("illegalRepeatsLabel");
+  status_ = readoutLabel("statusLabel");
   status_->setWordWrap(true);
-  progress_form->addRow(tr("Generation"), generation_);
+  run_progress_ = new QProgressBar;
+  run_progress_->setObjectName("runProgress");
+  run_progress_->setRange(0, 1000);
+  run_progress_->setTextVisible(false);
+  eta_ = readoutLabel("etaLabel");
+  rate_ = readoutLabel("rateLabel");
+  progress_form->addRow(tr("Progress"), generation_);
+  progress_form->addRow(QString(), run_progress_);
   progress_form->addRow(tr("Evaluations"), evaluations_done_);
-  progress_form->addRow(tr("Best energy"), best_energy_);
-  progress_form->addRow(tr("Elapsed"), elapsed_);
+  progress_form->addRow(tr("Best energy (lower is better)"), best_energy_);
+  progress_form->addRow(tr("Elapsed (without pauses)"), elapsed_);
+  progress_form->addRow(tr("Remaining"), eta_);
+  progress_form->addRow(tr("Speed"), rate_);
   progress_form->addRow(tr("Illegal repeats"), illegal_);
   progress_form->addRow(tr("Status"), status_);
 
@@ -327,11 +343,50 @@ void PlannerDialog::setSettings(const PlannerSettings& s) {
   time_limit_->setNumber(s.time_limit_s);
   seed_->setNumber(static_cast<double>(s.seed));
   threads_->setNumber(s.threads);
+  limits_ = runLimits(s);
   updateControls();
 }
 
 void PlannerDialog::restoreThesisDefaults() {
-  setSettings(PlannerSettings{});
+  // Every core: the thread count changes the speed, never the result.
+  PlannerSettings s;
+  s.threads = 0;
+  s.genetic.threads = 0;
+  setSettings(s);
+}
+
+void PlannerDialog::rememberSettings(const PlannerSettings& s) const {
+  if (!problem_) return;
+  nlohmann::json j = {{"planner", plannerName(s.planner)},
+                      {"seed", s.seed},
+                      {"contacts", s.contacts ? contactModeName(*s.contacts) : ""},
+                      {"parameters", parametersJson(s, problem_->space())}};
+  QSettings().setValue(kLastSettings, QString::fromStdString(j.dump()));
+}
+
+void PlannerDialog::restoreLastSettings() {
+  const QString saved = QSettings().value(kLastSettings).toString();
+  if (saved.isEmpty()) return;
+  try {
+    const nlohmann::json j = nlohmann::json::parse(saved.toStdString());
+    PlannerSettings s = settingsFromJson(j.at("planner").get<std::string>(), j.at("parameters"),
+                                         j.at("seed").get<std::uint64_t>());
+    if (const std::string mode = j.value("contacts", std::string()); !mode.empty())
+      s.contacts = parseContactMode(mode);
+    setSettings(s);
+  } catch (const std::exception& e) {
+    // A preference, not a result: the thesis defaults stand, and the user is told.
+    status_->setText(tr("last settings not restored (%1); thesis defaults")
+                         .arg(QString::fromStdString(e.what())));
+  }
+}
+
+ProgressReadout PlannerDialog::readout(const PlanSnapshot& snapshot) const {
+  return progressReadout(limits_, snapshot);
+}
+
+QString PlannerDialog::finishText(const PlanResult& result) const {
+  return finishMessage(limits_, result);
 }
 
 QString PlannerDialog::firstProblem() const {
@@ -408,7 +463,9 @@ bool PlannerDialog::start() {
   best_table_->setRowCount(0);
   chart_->clear();
   clearProgress();
+  limits_ = runLimits(s);
   if (!runner_->start(problem_, s)) return false;
+  rememberSettings(s);
   status_->setText(tr("running"));
   updateControls();
   emit planStarted();
@@ -442,8 +499,16 @@ void PlannerDialog::reset() {
 void PlannerDialog::setResult(const PlanResult& result) {
   result_ = result;
   chart_->setCurves(result.curves);
-  generation_->setText(QString::number(result.generations));
-  evaluations_done_->setText(QString::number(result.evaluations));
+  PlanSnapshot last;
+  last.generation = result.generations;
+  last.evaluations = result.evaluations;
+  last.elapsed_s = result.seconds;
+  const ProgressReadout r = readout(last);
+  generation_->setText(r.counter);
+  run_progress_->setValue(r.fraction >= 0 ? static_cast<int>(1000 * r.fraction) : 0);
+  eta_->setText(QStringLiteral("—"));
+  rate_->setText(r.rate.isEmpty() ? QStringLiteral("—") : r.rate);
+  evaluations_done_->setText(groupedNumber(result.evaluations));
   best_energy_->setText(number(result.best.empty() ? std::numeric_limits<double>::infinity()
                                                    : result.best.front().energy));
   elapsed_->setText(tr("%1 s").arg(number(result.seconds, 3)));
@@ -454,8 +519,18 @@ void PlannerDialog::setResult(const PlanResult& result) {
 
 void PlannerDialog::onProgress(const PlanProgress& p) {
   const PlanSnapshot& s = p.snapshot;
-  generation_->setText(QString::number(s.generation));
-  evaluations_done_->setText(QString::number(s.evaluations));
+  const ProgressReadout r = readout(s);
+  generation_->setText(r.counter);
+  // Unbounded runs (a stop button only) show a busy bar.
+  if (r.fraction >= 0) {
+    run_progress_->setRange(0, 1000);
+    run_progress_->setValue(static_cast<int>(1000 * r.fraction));
+  } else {
+    run_progress_->setRange(0, 0);
+  }
+  eta_->setText(r.eta.isEmpty() ? QStringLiteral("—") : r.eta);
+  rate_->setText(r.rate.isEmpty() ? QStringLiteral("—") : r.rate);
+  evaluations_done_->setText(groupedNumber(s.evaluations));
   best_energy_->setText(number(s.best_energy));
   elapsed_->setText(tr("%1 s").arg(number(s.elapsed_s, 3)));
   illegal_->setText(QString::number(s.illegal_repeats));
@@ -466,10 +541,9 @@ void PlannerDialog::onProgress(const PlanProgress& p) {
 void PlannerDialog::onFinished(const PlanResult& result) {
   // The runner's curves are authoritative; the live ones were rebuilt from snapshots.
   setResult(result);
-  status_->setText(tr("%1: %2 after %3 s")
-                       .arg(QString::fromStdString(result.planner))
-                       .arg(QString(toString(result.stop_reason)))
-                       .arg(number(result.seconds, 3)));
+  run_progress_->setRange(0, 1000);
+  if (result.stop_reason != StopReason::StopRequested) run_progress_->setValue(1000);
+  status_->setText(finishText(result));
   updateControls();
   emit planFinished(result);
 }
@@ -494,8 +568,11 @@ void PlannerDialog::fillBestTable() {
 }
 
 void PlannerDialog::clearProgress() {
-  for (QLabel* l : {generation_, evaluations_done_, best_energy_, elapsed_, illegal_, status_})
+  for (QLabel* l :
+       {generation_, evaluations_done_, best_energy_, elapsed_, illegal_, status_, eta_, rate_})
     l->setText(QStringLiteral("—"));
+  run_progress_->setRange(0, 1000);
+  run_progress_->setValue(0);
 }
 
 }  // namespace evograsp::ui

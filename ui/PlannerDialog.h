@@ -6,12 +6,14 @@
 #include <vector>
 
 #include "core/evaluation/GraspProblem.h"
+#include "ui/PlanProgressText.h"
 #include "ui/PlanRunner.h"
 #include "ui/PlannerSettings.h"
 
 class QComboBox;
 class QLabel;
 class QLineEdit;
+class QProgressBar;
 class QPushButton;
 class QTableWidget;
 class QGroupBox;
@@ -37,6 +39,7 @@ class PlannerDialog final : public QDialog {
   // Valid only when fieldsValid(); throws InvalidArgument with the first reason otherwise.
   PlannerSettings settings() const;
   void setSettings(const PlannerSettings& settings);
+  // The thesis's parameters, on every core (the thread count never changes a result).
   void restoreThesisDefaults();
   // Empty when every field is acceptable, else the first field's reason.
   QString firstProblem() const;
@@ -54,6 +57,11 @@ class PlannerDialog final : public QDialog {
   void togglePause();
   void stop();
   void reset();
+
+  // Progress of the current (or last) run in its planner's unit, and its closing words: the
+  // dialog and the 3D view's label show the same.
+  ProgressReadout readout(const PlanSnapshot& snapshot) const;
+  QString finishText(const PlanResult& result) const;
 
   QTableWidget* bestTable() const { return best_table_; }
   PerformanceChart* chart() const { return chart_; }
@@ -83,10 +91,15 @@ class PlannerDialog final : public QDialog {
   void onFailed(const QString& message);
   void fillBestTable();
   void clearProgress();
+  // The settings of the last Start persist (QSettings) and come back with the next dialog; an
+  // unreadable entry leaves the thesis defaults and says so in the status line.
+  void rememberSettings(const PlannerSettings& settings) const;
+  void restoreLastSettings();
 
   std::shared_ptr<const GraspProblem> problem_;
   PlanRunner* runner_;
   std::optional<PlanResult> result_;
+  RunLimits limits_;
   bool final_grasp_available_ = false;
 
   QComboBox* planner_type_ = nullptr;
@@ -124,6 +137,9 @@ class PlannerDialog final : public QDialog {
   QLabel* elapsed_ = nullptr;
   QLabel* illegal_ = nullptr;
   QLabel* status_ = nullptr;
+  QLabel* eta_ = nullptr;
+  QLabel* rate_ = nullptr;
+  QProgressBar* run_progress_ = nullptr;
 
   QTableWidget* best_table_ = nullptr;
   PerformanceChart* chart_ = nullptr;

@@ -15,7 +15,9 @@ namespace {
 nlohmann::json energyJson(const GraspProblem& problem, const StatePlacement& p, bool contacts,
                           EvaluationScratch& scratch) {
   const HandModel& hand = problem.hand();
-  const Evaluation e = evaluatePose(problem, p.X_OH, p.dofs, scratch);
+  const Evaluation e = p.joints.size() > 0
+                           ? evaluateJoints(problem, p.X_OH, p.dofs, p.joints, scratch)
+                           : evaluatePose(problem, p.X_OH, p.dofs, scratch);
   // The exact report visits every pair (no culling) so the list is complete.
   const CollisionReport report =
       problem.collision().report(p.X_OH, scratch.hand.X_HL, scratch.collision);
@@ -36,6 +38,7 @@ nlohmann::json energyJson(const GraspProblem& problem, const StatePlacement& p, 
       {"self_collision", report.with_hand != 0},
       {"pose", poseJson(p.X_OH)},
       {"dofs", vectorJson(p.dofs)},
+      {"joints", vectorJson(scratch.hand.joint_values)},
       {"state", p.state},
       {"state_variables", nlohmann::json::array()}};
   for (const auto& r : problem.space().ranges()) result["state_variables"].push_back(r.name);
@@ -71,8 +74,8 @@ nlohmann::json energyJson(const GraspProblem& problem, const StatePlacement& p, 
 
 nlohmann::json runEnergy(const CommandLine& args) {
   // --contacts MODE picks the contacts; a bare --contacts (or --contact-terms) lists the terms.
-  args.accept(withHandFileOptions(
-                  {"hand", "object", "scale", "state", "pose", "dofs", "states", "contacts"}),
+  args.accept(withHandFileOptions({"hand", "object", "scale", "state", "pose", "dofs", "joints",
+                                   "states", "contacts"}),
               {"contacts", "contact-terms", "no-cache"});
   const bool by_state = args.has("state");
   const bool by_file = args.has("states");
@@ -80,6 +83,8 @@ nlohmann::json runEnergy(const CommandLine& args) {
     throw UsageError{"'energy' needs one of --state, --pose with --dofs, or --states FILE"};
   if (!by_state && !by_file && !(args.has("pose") && args.has("dofs")))
     throw UsageError{"'energy' needs both --pose and --dofs"};
+  if (args.has("joints") && !args.has("pose"))
+    throw UsageError{"'energy' takes --joints with --pose and --dofs"};
 
   const auto problem = loadProblem(args, FieldFill::OnDemand);
   EvaluationScratch scratch(*problem);
@@ -104,6 +109,8 @@ nlohmann::json runEnergy(const CommandLine& args) {
   } else {
     p.X_OH = parsePose(args);
     p.dofs = parseDofs(args, problem->hand());
+    if (args.has("joints"))
+      p.joints = checkedJoints(*args.numbers("joints"), problem->hand(), "--joints");
     p.state.resize(static_cast<std::size_t>(space.size()));
     space.stateFromPose(p.X_OH, p.dofs, p.state.data());
   }

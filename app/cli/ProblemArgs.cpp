@@ -104,6 +104,26 @@ Eigen::VectorXd checkedDofs(const std::vector<double>& v, const HandModel& hand,
   return dofs;
 }
 
+Eigen::VectorXd checkedJoints(const std::vector<double>& v, const HandModel& hand,
+                              const std::string& what) {
+  if (v.size() != hand.joints.size())
+    throw InvalidArgument(what + " needs " + std::to_string(hand.joints.size()) +
+                          " joint values for " + hand.name + ", got " + std::to_string(v.size()));
+  Eigen::VectorXd joints(static_cast<Eigen::Index>(v.size()));
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const Joint& joint = hand.joints[i];
+    const double slack = 1e-7 * std::max(1.0, std::abs(joint.max - joint.min));
+    if (!std::isfinite(v[i]) || v[i] < joint.min - slack || v[i] > joint.max + slack) {
+      std::ostringstream msg;
+      msg << what << ": joint " << i << " = " << v[i] << " is outside its range [" << joint.min
+          << ", " << joint.max << "]";
+      throw InvalidArgument(msg.str());
+    }
+    joints[static_cast<Eigen::Index>(i)] = std::min(std::max(v[i], joint.min), joint.max);
+  }
+  return joints;
+}
+
 Eigen::VectorXd parseDofs(const CommandLine& args, const HandModel& hand,
                           const std::string& option) {
   return checkedDofs(*args.numbers(option), hand, "--" + option);

@@ -41,6 +41,9 @@ std::optional<ContactMode> contactModeArg(const CommandLine& args);
 // of unit length is normalised; anything else is an error, as are non-finite values.
 Eigen::Isometry3d parsePose(const CommandLine& args, const std::string& option = "pose");
 // "--dofs d0 d1 ...": exactly the hand's DOF count, finite and inside the DOF ranges.
+// Joint values (a closed grasp's "joints") checked against the hand's joint count and limits.
+Eigen::VectorXd checkedJoints(const std::vector<double>& v, const HandModel& hand,
+                              const std::string& what);
 Eigen::VectorXd parseDofs(const CommandLine& args, const HandModel& hand,
                           const std::string& option = "dofs");
 // "--state v0 v1 ...": a chromosome of the problem's search space, checked against its ranges.

@@ -26,6 +26,9 @@ StatePlacement parseStatePlacement(const nlohmann::json& line, const GraspProble
         "expected a state array, {\"state\": [...]} or {\"pose\": ..., \"dofs\": [...]}");
   p.X_OH = poseFromJson(line.at("pose"));
   p.dofs = checkedDofs(numbersFromJson(line.at("dofs"), "dofs"), problem.hand(), "dofs");
+  if (line.contains("joints"))
+    p.joints =
+        checkedJoints(numbersFromJson(line.at("joints"), "joints"), problem.hand(), "joints");
   p.state.resize(static_cast<std::size_t>(space.size()));
   space.stateFromPose(p.X_OH, p.dofs, p.state.data());
   return p;

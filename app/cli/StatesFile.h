@@ -16,12 +16,15 @@ struct StatePlacement {
   Eigen::Isometry3d X_OH = Eigen::Isometry3d::Identity();
   Eigen::VectorXd dofs;
   std::vector<double> state;
+  // A closed grasp's joint values (a final grasp's "joints"), which the DOFs alone do not give
+  // once breakaway joints have stopped; empty: the joints follow the DOFs.
+  Eigen::VectorXd joints;
 };
 
 // A line is a JSON array (a state of the search space), or an object with "state" (which wins
 // when present, so a plan's best entries and final grasps give their pre-grasp) or with "pose"
-// ({"t_mm", "q_wxyz"} or 7 numbers) and "dofs". Other fields are ignored, so the output of
-// energy or plan can be fed back. Throws InvalidArgument naming what is wrong.
+// ({"t_mm", "q_wxyz"} or 7 numbers) and "dofs", optionally "joints". Other fields are ignored, so
+// the output of energy or plan can be fed back. Throws InvalidArgument naming what is wrong.
 StatePlacement parseStatePlacement(const nlohmann::json& line, const GraspProblem& problem);
 
 // `--states FILE` ("-": standard input): for each non-blank line in order, writes one compact

@@ -63,6 +63,22 @@ Evaluation evaluatePose(const GraspProblem& problem, const Eigen::Isometry3d& X_
   return evaluatePlaced(problem, X_OH, nullptr, scratch);
 }
 
+Evaluation evaluateJoints(const GraspProblem& problem, const Eigen::Isometry3d& X_OH,
+                          const Eigen::Ref<const Eigen::VectorXd>& dofs,
+                          const Eigen::Ref<const Eigen::VectorXd>& joint_values,
+                          EvaluationScratch& scratch) {
+  const HandModel& hand = problem.hand();
+  if (dofs.size() != hand.dofCount() ||
+      joint_values.size() != static_cast<Eigen::Index>(hand.joints.size()))
+    throw InvalidArgument("expected " + std::to_string(hand.dofCount()) + " DOF values and " +
+                          std::to_string(hand.joints.size()) + " joint values, got " +
+                          std::to_string(dofs.size()) + " and " +
+                          std::to_string(joint_values.size()));
+  scratch.hand.dof_values = dofs;
+  scratch.hand.joint_values = joint_values;
+  return evaluatePlaced(problem, X_OH, nullptr, scratch);
+}
+
 void evaluateBatch(const GraspProblem& problem, const double* states, std::size_t count,
                    Evaluation* results, ThreadPool& pool, std::vector<EvaluationScratch>& scratch) {
   if (scratch.size() < static_cast<std::size_t>(pool.size()))

@@ -47,6 +47,14 @@ Evaluation evaluateState(const GraspProblem& problem, const double* state,
 Evaluation evaluatePose(const GraspProblem& problem, const Eigen::Isometry3d& X_OH,
                         const Eigen::Ref<const Eigen::VectorXd>& dofs, EvaluationScratch& scratch);
 
+// The same at given joint values: a closed grasp's posture, where breakaway joints froze apart
+// from their DOF (GraspExecution), so that the DOFs alone would put links into the object.
+// `dofs` is kept in the scratch for the record only.
+Evaluation evaluateJoints(const GraspProblem& problem, const Eigen::Isometry3d& X_OH,
+                          const Eigen::Ref<const Eigen::VectorXd>& dofs,
+                          const Eigen::Ref<const Eigen::VectorXd>& joint_values,
+                          EvaluationScratch& scratch);
+
 // Evaluates `count` states stored row after row (space().size() values each) on the pool.
 // `scratch` holds one entry per pool worker. Each result depends only on its state, so the
 // output is bit-identical to evaluating the states one by one.

@@ -117,6 +117,8 @@ std::vector<ScoredState> bestListFromJson(const nlohmann::json& j) {
 nlohmann::json finalGraspJson(const FinalGrasp& f, const HandModel& hand) {
   return {{"pose", poseJson(f.grasp.X_OH)},
           {"dofs", vectorJson(f.grasp.dofs)},
+          // The closed posture itself: breakaway joints stop apart from their DOF.
+          {"joints", vectorJson(f.grasp.joint_values)},
           {"contacts", contactsJson(f.contacts, hand)},
           {"epsilon", f.quality.epsilon},
           {"volume", f.quality.volume},

@@ -10,6 +10,7 @@
 #include <QJsonObject>
 #include <QLabel>
 #include <QLineEdit>
+#include <QProgressBar>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QSlider>
@@ -18,6 +19,7 @@
 #include <QTemporaryDir>
 #include <QTimer>
 #include <QtTest>
+#include <algorithm>
 #include <memory>
 
 #include "TestSupport.h"
@@ -56,7 +58,12 @@ class MainWindowTest : public QObject {
   void type(const char* field, const QString& text) {
     test::typeInto(child<QLineEdit>(field), text);
   }
-  long generationShown() { return child<QLabel>("generationLabel")->text().toLong(); }
+  // The count in "generation 1,071 / 5,000".
+  long generationShown() {
+    const QString text = child<QLabel>("generationLabel")->text();
+    const QStringList words = text.split(' ');
+    return words.size() >= 2 ? QString(words[1]).remove(',').toLong() : -1;
+  }
 
  private slots:
   void initTestCase() {
@@ -159,6 +166,24 @@ class MainWindowTest : public QObject {
     QVERIFY(dialog().bestTable()->rowCount() > 0);
     QCOMPARE(dialog().bestTable()->rowCount(), static_cast<int>(r.best.size()));
     QVERIFY(dialog().chart()->pointCount() > 0);
+    QVERIFY(dialog().chart()->energyAxisTitle().contains("lower is better"));
+    // Progress in the planner's unit against its limit, the same words in the view's label.
+    QCOMPARE(child<QLabel>("generationLabel")->text(), QString("generation 20 / 20"));
+    const QString status = child<QLabel>("statusLabel")->text();
+    QVERIFY2(status.startsWith("Finished: 20 generations in "), qPrintable(status));
+    QVERIFY2(QString::fromStdString(window_->scene()->label()).contains(status),
+             qPrintable(QString::fromStdString(window_->scene()->label())));
+    QCOMPARE(child<QProgressBar>("runProgress")->value(), 1000);
+    // The solid hand ends on the best force-closure final grasp, closed and not colliding.
+    const auto closure =
+        std::find_if(r.final_grasps.begin(), r.final_grasps.end(),
+                     [](const RankedFinalGrasp& g) { return g.grasp.quality.force_closure; });
+    QVERIFY2(closure != r.final_grasps.end(), "no final grasp in force closure: pick another seed");
+    QVERIFY(window_->handPose().isApprox(closure->grasp.grasp.X_OH, 1e-9));
+    QVERIFY(!window_->handColliding());
+    QVERIFY(!window_->scene()->handColliding());
+    QVERIFY(window_->scene()->contactMarkerCount() > 0);
+    QVERIFY(window_->qualityLabel()->text().contains("ε = "));
     // Throttled: at most 30 reports a second, plus the final one.
     QVERIFY(reports.count() >= 1);
     QVERIFY2(reports.count() <= 30.0 * r.seconds + 2,
@@ -169,6 +194,9 @@ class MainWindowTest : public QObject {
     const PlanResult& r = *dialog().result();
     QVERIFY(r.best.size() >= 2);
     dialog().bestTable()->selectRow(1);
+    // The final grasp's ε and ν do not stay on another placement.
+    QCOMPARE(window_->qualityLabel()->text(), QString("ε = —   ν = —"));
+    QCOMPARE(window_->scene()->contactMarkerCount(), 0);
     const auto& space = window_->problem()->space();
     const Eigen::Isometry3d expected = space.handPose(r.best[1].state.data());
     QVERIFY(window_->handPose().isApprox(expected, 1e-9));
@@ -182,6 +210,12 @@ class MainWindowTest : public QObject {
     QVERIFY(dialog().start());
     QTRY_VERIFY_WITH_TIMEOUT(generationShown() >= 3, 60000);
 
+    // The curves and the hand follow the run while it goes.
+    QVERIFY(dialog().chart()->onlinePointCount() > 0);
+    QVERIFY(!window_->handColliding());
+    QVERIFY(child<QLabel>("generationLabel")->text().endsWith(" / 1,000,000"));
+    QVERIFY(!child<QLabel>("etaLabel")->text().isEmpty());
+    QVERIFY(child<QLabel>("rateLabel")->text().endsWith("evaluations/s"));
     QTest::mouseClick(child<QPushButton>("pauseButton"), Qt::LeftButton);
     QCOMPARE(child<QPushButton>("pauseButton")->text(), QString("Resume"));
     QTest::qWait(300);  // a report already queued may still land
@@ -195,6 +229,9 @@ class MainWindowTest : public QObject {
     QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 30000);
     QVERIFY(!dialog().running());
     QVERIFY(dialog().result()->stop_reason == StopReason::StopRequested);
+    const QString status = child<QLabel>("statusLabel")->text();
+    QVERIFY2(status.startsWith("Stopped after ") && status.endsWith("; results kept"),
+             qPrintable(status));
     QVERIFY(dialog().bestTable()->rowCount() > 0);
     QVERIFY(child<QPushButton>("startButton")->isEnabled());
   }
@@ -280,6 +317,44 @@ class MainWindowTest : public QObject {
     QCOMPARE(dialog().bestTable()->rowCount(), rows);
     QCOMPARE(dialog().settings().genetic.population, 20);
     QCOMPARE(dialog().settings().seed, std::uint64_t{7});
+  }
+
+  // Threads default to every core, and the last Start's settings come back in a new dialog.
+  void settingsPersistAndThreadsUseEveryCore() {
+    PlannerDialog fresh;
+    QCOMPARE(fresh.settings().generations, 1000000L);  // the pause test's last Start
+    fresh.restoreThesisDefaults();
+    QCOMPARE(fresh.settings().threads, 0);
+    QCOMPARE(fresh.settings().generations, kThesisGenerations);
+  }
+
+  void loadingDuringARunAsksAndNoKeepsTheRun() {
+    type("generations", "1000000");
+    QVERIFY(dialog().start());
+    QTRY_VERIFY_WITH_TIMEOUT(generationShown() >= 2, 60000);
+    int asked = 0;
+    window_->setConfirmer([&](const QString&, const QString&) {
+      ++asked;
+      return false;
+    });
+    QVERIFY(!window_->openProblem("barrett", "mug"));
+    QVERIFY(!window_->openProblemInBackground("barrett", "mug"));
+    QCOMPARE(asked, 2);
+    QVERIFY(dialog().running());
+    QVERIFY(window_->windowTitle().contains("glass"));
+    const long before = generationShown();
+    QTRY_VERIFY_WITH_TIMEOUT(generationShown() > before, 30000);
+    // "Yes" stops the run (its results reach the best list) and loads.
+    window_->setConfirmer([&](const QString&, const QString&) {
+      ++asked;
+      return true;
+    });
+    QSignalSpy finished(&dialog(), &PlannerDialog::planFinished);
+    QVERIFY(window_->openProblem("barrett", "glass"));
+    QCOMPARE(asked, 3);
+    QVERIFY(!dialog().running());
+    QCOMPARE(finished.count(), 1);
+    window_->restoreDefaultConfirmer();
   }
 
   void closingWhileRunningEndsTheThread() {

@@ -188,8 +188,8 @@ TEST(CliPlan, FinalGraspsAreRankedDistinctAndRescoredByQuality) {
   std::set<int> indices;
   for (std::size_t i = 0; i < finals.size(); ++i) {
     const auto& g = finals[i];
-    for (const char* field : {"rank", "best_index", "pose", "dofs", "contacts", "epsilon", "volume",
-                              "force_closure", "energy", "state"})
+    for (const char* field : {"rank", "best_index", "pose", "dofs", "joints", "contacts", "epsilon",
+                              "volume", "force_closure", "energy", "state"})
       ASSERT_TRUE(g.contains(field)) << field;
     EXPECT_EQ(g["rank"], static_cast<int>(i) + 1);
     if (i > 0) {
@@ -232,6 +232,53 @@ TEST(CliPlan, FinalGraspsAreRankedDistinctAndRescoredByQuality) {
       const double angle = 2 * std::acos(std::min(1.0, std::abs(dot)));
       EXPECT_TRUE(std::sqrt(d2) > 10.0 || angle > 10.0 * M_PI / 180.0) << a << " " << b;
     }
+}
+
+// A closed grasp is legal at its own joint values ("joints"): its links touch the object, never
+// enter it, in `energy` as in the GUI. The pose and DOFs alone lose breakaway joints that froze.
+TEST(CliPlan, EveryFinalGraspIsLegalAtItsJointValues) {
+  test::TempDir dir;
+  const auto j = builtInPlanWithFinalGrasps((dir.path() / "plan.json").string());
+  ASSERT_FALSE(j["final_grasps"].empty());
+  const auto lines = dir.path() / "closed.jsonl";
+  {
+    std::ofstream out(lines);
+    for (const auto& g : j["final_grasps"])
+      out << nlohmann::json{{"pose", g["pose"]}, {"dofs", g["dofs"]}, {"joints", g["joints"]}}
+                 .dump()
+          << "\n";
+  }
+  const auto r =
+      runCommand(cliPath().string() + " energy" + barrettGlass() + " --states " + lines.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::istringstream in(r.out);
+  std::string line;
+  std::size_t n = 0;
+  for (; std::getline(in, line); ++n) {
+    const auto e = nlohmann::json::parse(line);
+    EXPECT_TRUE(e["legal"].get<bool>()) << line;
+    EXPECT_EQ(e["joints"], j["final_grasps"][n]["joints"]);
+  }
+  EXPECT_EQ(n, j["final_grasps"].size());
+
+  // --joints on the command line: the same verdict; a wrong count is refused with a reason.
+  const auto& g = j["final_grasps"][0];
+  std::ostringstream pose, dofs, joints;
+  pose.precision(17);
+  dofs.precision(17);
+  joints.precision(17);
+  for (const auto& v : g["pose"]["t_mm"]) pose << v.get<double>() << " ";
+  for (const auto& v : g["pose"]["q_wxyz"]) pose << v.get<double>() << " ";
+  for (const auto& v : g["dofs"]) dofs << v.get<double>() << " ";
+  for (const auto& v : g["joints"]) joints << v.get<double>() << " ";
+  const std::string placed =
+      " energy" + barrettGlass() + " --pose '" + pose.str() + "' --dofs '" + dofs.str() + "'";
+  const auto one = runCommand(cliPath().string() + placed + " --joints '" + joints.str() + "'");
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  EXPECT_TRUE(nlohmann::json::parse(one.out)["legal"].get<bool>());
+  const auto bad = runCommand(cliPath().string() + placed + " --joints '0 0'");
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_NE(bad.err.find("joint values"), std::string::npos) << bad.err;
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include <Inventor/nodes/SoCylinder.h>
 #include <Inventor/nodes/SoDepthBuffer.h>
 #include <Inventor/nodes/SoFont.h>
+#include <Inventor/nodes/SoGroup.h>
 #include <Inventor/nodes/SoIndexedFaceSet.h>
 #include <Inventor/nodes/SoLightModel.h>
 #include <Inventor/nodes/SoMaterial.h>
@@ -97,10 +98,11 @@ SoShapeHints* meshHints() {
   return h;
 }
 
-SoSeparator* meshNode(const TriangleMesh& mesh, SoMaterial* material) {
+// The mesh's shape alone (hints, coordinates, faces): it takes the material in force where it
+// is used, so one node serves the hand and its ghost copies.
+SoSeparator* meshNode(const TriangleMesh& mesh) {
   auto* sep = new SoSeparator;
   sep->addChild(meshHints());
-  sep->addChild(material);
   auto* coords = new SoCoordinate3;
   coords->point.setNum(static_cast<int>(mesh.vertices.size()));
   SbVec3f* p = coords->point.startEditing();
@@ -117,6 +119,12 @@ SoSeparator* meshNode(const TriangleMesh& mesh, SoMaterial* material) {
   faces->coordIndex.finishEditing();
   sep->addChild(faces);
   return sep;
+}
+
+SoLightModel* lightless() {
+  auto* model = new SoLightModel;
+  model->model = SoLightModel::BASE_COLOR;
+  return model;
 }
 
 SoSwitch* makeSwitch(SoNode* child, bool visible) {
@@ -149,6 +157,8 @@ GraspScene::GraspScene(const HandModel& hand, const ObjectModel& object) {
   root_->setName("EvoGraspScene");
   content_ = new SoSeparator;
   root_->addChild(content_);
+  framing_ = new SoGroup;
+  framing_->ref();
 
   buildObject(object);
   buildHand(hand);
@@ -189,12 +199,17 @@ GraspScene::~GraspScene() {
   arrow_shape_->unref();
   arrow_blue_->unref();
   elitist_shape_->unref();
+  for (SoSeparator* g : link_geometry_) g->unref();
+  framing_->unref();
 }
 
 void GraspScene::buildObject(const ObjectModel& object) {
-  auto* node = meshNode(object.mesh, makeMaterial(materialLook(object.material.name)));
+  auto* node = new SoSeparator;
+  node->addChild(makeMaterial(materialLook(object.material.name)));
+  node->addChild(meshNode(object.mesh));
   node->setName("object");
   content_->addChild(node);
+  framing_->addChild(node);
 }
 
 void GraspScene::buildHand(const HandModel& hand) {
@@ -208,7 +223,11 @@ void GraspScene::buildHand(const HandModel& hand) {
     link_sep->addChild(t);
     const MaterialLook look = materialLook(link.material.name);
     auto* material = makeMaterial(look);
-    link_sep->addChild(meshNode(link.mesh, material));
+    link_sep->addChild(material);
+    SoSeparator* geometry = meshNode(link.mesh);
+    geometry->ref();
+    link_geometry_.push_back(geometry);
+    link_sep->addChild(geometry);
     sep->addChild(link_sep);
     link_transforms_.push_back(t);
     link_materials_.push_back(material);
@@ -218,6 +237,11 @@ void GraspScene::buildHand(const HandModel& hand) {
     hand_virtual_contacts_.push_back({c.link, c.p_L, c.n_L});
   hand_switch_ = makeSwitch(sep, true);
   content_->addChild(hand_switch_);
+  final_grasps_ = new SoSeparator;
+  final_grasps_->setName("final_grasps");
+  content_->addChild(final_grasps_);
+  framing_->addChild(hand_switch_);
+  framing_->addChild(final_grasps_);
 
   // Until told otherwise, show the hand in its default posture rather than every link at the
   // palm origin.
@@ -288,9 +312,9 @@ void GraspScene::buildOverlay() {
   auto* lighting = new SoLightModel;
   lighting->model = SoLightModel::BASE_COLOR;
   sep->addChild(lighting);
-  auto* colour = new SoBaseColor;
-  colour->rgb.setValue(0.05f, 0.05f, 0.1f);
-  sep->addChild(colour);
+  label_colour_ = new SoBaseColor;
+  label_colour_->rgb.setValue(0.05f, 0.05f, 0.1f);
+  sep->addChild(label_colour_);
   label_font_ = new SoFont;
   label_font_->size = 16.0f;
   // Coin's built-in "defaultFont" has Latin-1 glyphs only; ε and ν need a real font.
@@ -473,6 +497,73 @@ void GraspScene::setLabel(const std::string& utf8) {
 
 void GraspScene::setLabelPixelSize(float pixels) {
   label_font_->size = pixels;
+}
+
+void GraspScene::setLabelColour(const Eigen::Vector3f& rgb) {
+  label_colour_->rgb.setValue(rgb.x(), rgb.y(), rgb.z());
+}
+
+void GraspScene::setFinalGrasps(const std::vector<GhostGrasp>& grasps) {
+  clearFinalGrasps();
+  for (const GhostGrasp& g : grasps) {
+    if (g.X_HL.size() != link_geometry_.size())
+      throw InvalidArgument("GraspScene::setFinalGrasps: " + std::to_string(g.X_HL.size()) +
+                            " link poses for a hand of " + std::to_string(link_geometry_.size()) +
+                            " links");
+    auto* ghost = new SoSeparator;
+    auto* at = new SoTransform;
+    setPose(at, g.X_OH);
+    ghost->addChild(at);
+    // Translucent, green when the grasp is in force closure, grey otherwise.
+    // Faint: several of them surround the object, and the solid hand must stay the one that
+    // reads first.
+    ghost->addChild(makeMaterial(g.force_closure ? plainLook({0.3f, 0.9f, 0.4f}, 0.82f)
+                                                 : plainLook({0.7f, 0.7f, 0.72f}, 0.88f)));
+    for (std::size_t i = 0; i < link_geometry_.size(); ++i) {
+      auto* link = new SoSeparator;
+      auto* t = new SoTransform;
+      setPose(t, g.X_HL[i]);
+      link->addChild(t);
+      link->addChild(link_geometry_[i]);
+      ghost->addChild(link);
+    }
+    // The label at the palm, over everything, so it stays readable inside the object.
+    auto* label = new SoAnnotation;
+    label->addChild(lightless());
+    // Light on the viewer's dark background and on the object alike, and opaque: a material,
+    // not a base colour, so the ghost's transparency does not carry over to its text.
+    label->addChild(makeMaterial(g.force_closure ? plainLook({0.55f, 1.0f, 0.55f})
+                                                 : plainLook({0.85f, 0.85f, 0.85f})));
+    auto* font = new SoFont;
+    font->size = 14.0f;
+    font->name = "DejaVu Sans";
+    label->addChild(font);
+    auto* text = new SoText2;
+    text->string.setValue(g.label.c_str());
+    label->addChild(text);
+    ghost->addChild(label);
+    final_grasps_->addChild(ghost);
+  }
+}
+
+void GraspScene::clearFinalGrasps() {
+  final_grasps_->removeAllChildren();
+}
+
+int GraspScene::finalGraspCount() const {
+  return final_grasps_->getNumChildren();
+}
+
+std::vector<std::string> GraspScene::finalGraspLabels() const {
+  std::vector<std::string> labels;
+  for (int i = 0; i < final_grasps_->getNumChildren(); ++i) {
+    const auto* ghost = static_cast<const SoSeparator*>(final_grasps_->getChild(i));
+    const auto* label =
+        static_cast<const SoSeparator*>(ghost->getChild(ghost->getNumChildren() - 1));
+    const auto* text = static_cast<const SoText2*>(label->getChild(label->getNumChildren() - 1));
+    labels.emplace_back(text->string[0].getString());
+  }
+  return labels;
 }
 
 int GraspScene::arrowCount() const {

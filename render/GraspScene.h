@@ -14,7 +14,9 @@
 class SoMaterial;
 class SoSeparator;
 class SoSwitch;
+class SoBaseColor;
 class SoFont;
+class SoGroup;
 class SoText2;
 class SoTransform;
 
@@ -35,13 +37,22 @@ MaterialLook materialLook(const std::string& material_name);
 // cones, virtual contacts and a text label. A view provider in FreeCAD's sense: it owns its
 // nodes and is updated by value from core data; it never reads core state on its own.
 //
-// Layers are separators named "object", "hand", "population", "elitists", "contact_markers",
+// Layers are separators named "object", "hand", "final_grasps", "population", "elitists",
+// "contact_markers",
 // "friction_cones" and "virtual_contacts", so tools and tests can find them with SoSearchAction.
 // The label overlay carries its own camera: a viewer that adopts the first camera it finds
 // should be given content(), not root().
 //
 // Coin nodes are not thread-safe: build and update a scene on one thread (the GUI thread, or
 // the CLI's only thread). Not copyable; the root stays referenced until destruction.
+// A final grasp drawn beside the solid hand: translucent, with its quality label at the palm.
+struct GhostGrasp {
+  Eigen::Isometry3d X_OH = Eigen::Isometry3d::Identity();
+  std::vector<Eigen::Isometry3d> X_HL;  // the closed posture, one pose per link
+  std::string label;                    // "ε 0.203  ν 0.189"
+  bool force_closure = false;           // green; grey otherwise
+};
+
 class GraspScene {
  public:
   GraspScene(const HandModel& hand, const ObjectModel& object);
@@ -51,8 +62,11 @@ class GraspScene {
 
   // Everything, including the label overlay. Hand it to a viewer or to renderToPng.
   SoSeparator* root() const { return root_; }
-  // The 3D content only (no overlay): what a camera should be fitted to.
+  // The 3D content only (no overlay).
   SoSeparator* content() const { return content_; }
+  // What a camera should frame: the object, the hand and the final grasps, without the
+  // population, whose early generations spread far from the object.
+  SoGroup* framing() const { return framing_; }
 
   // The palm in the object frame and every link in the hand frame (HandState::X_HL). Throws
   // InvalidArgument when X_HL does not have one pose per link.
@@ -72,6 +86,13 @@ class GraspScene {
   void clearPopulation();
   void setPopulationVisible(bool visible);
 
+  // Final grasps as translucent hands in the "final_grasps" layer, each labelled at its palm;
+  // replaces those shown before. Throws InvalidArgument when X_HL does not fit the hand.
+  void setFinalGrasps(const std::vector<GhostGrasp>& grasps);
+  void clearFinalGrasps();
+  int finalGraspCount() const;
+  std::vector<std::string> finalGraspLabels() const;
+
   // Contact markers, each with a friction cone of half-angle atan(μ) opening out of the object.
   void setContacts(const std::vector<GraspContact>& contacts);
   void clearContacts() { setContacts({}); }
@@ -89,6 +110,8 @@ class GraspScene {
   void setLabel(const std::string& utf8);
   // Text height in pixels of the final image's render target (scale it with supersampling).
   void setLabelPixelSize(float pixels);
+  // Dark by default, for the offscreen renderer's light background.
+  void setLabelColour(const Eigen::Vector3f& rgb);
 
   // What the graph holds, for tests and status lines.
   int arrowCount() const;
@@ -110,12 +133,15 @@ class GraspScene {
 
   SoSeparator* root_ = nullptr;
   SoSeparator* content_ = nullptr;
+  SoGroup* framing_ = nullptr;  // not in the graph: references into content_
 
   SoSwitch* hand_switch_ = nullptr;
   SoTransform* hand_transform_ = nullptr;
   std::vector<SoTransform*> link_transforms_;
   std::vector<SoMaterial*> link_materials_;
   std::vector<MaterialLook> link_looks_;
+  std::vector<SoSeparator*> link_geometry_;  // shared by the hand and its ghost copies
+  SoSeparator* final_grasps_ = nullptr;
   bool hand_colliding_ = false;
 
   SoSwitch* population_switch_ = nullptr;
@@ -134,6 +160,7 @@ class GraspScene {
 
   SoSwitch* label_switch_ = nullptr;
   SoFont* label_font_ = nullptr;
+  SoBaseColor* label_colour_ = nullptr;
   SoText2* label_ = nullptr;
 
   struct HandVirtualContact {

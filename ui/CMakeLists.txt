@@ -7,6 +7,7 @@ add_library(evograsp_ui STATIC
   CoreGraspActions.cpp
   EigengraspDialog.cpp
   Launch.cpp
+  LiveFinalGrasps.cpp
   MainWindow.cpp
   ModelChooser.cpp
   PerformanceChart.cpp

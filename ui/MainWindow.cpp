@@ -3,6 +3,7 @@
 #include <Inventor/Qt/SoQt.h>
 #include <Inventor/Qt/viewers/SoQtExaminerViewer.h>
 #include <Inventor/SbViewportRegion.h>
+#include <Inventor/actions/SoGLRenderAction.h>
 #include <Inventor/draggers/SoTransformerDragger.h>
 #include <Inventor/nodes/SoPerspectiveCamera.h>
 #include <Inventor/nodes/SoSeparator.h>
@@ -27,6 +28,7 @@
 #include <QToolBar>
 #include <QVBoxLayout>
 #include <algorithm>
+#include <chrono>
 
 #include "core/Errors.h"
 #include "core/io/HandLoader.h"
@@ -36,6 +38,7 @@
 #include "render/CoinInit.h"
 #include "render/GraspScene.h"
 #include "ui/EigengraspDialog.h"
+#include "ui/LiveFinalGrasps.h"
 #include "ui/ModelChooser.h"
 #include "ui/PlanProgressText.h"
 #include "ui/PlannerDialog.h"
@@ -123,7 +126,12 @@ MainWindow::MainWindow(std::unique_ptr<GraspActions> grasp_actions, QWidget* par
   viewer_root_->addChild(dragger_switch_);
   viewer_->setSceneGraph(viewer_root_);
   viewer_->setBackgroundColor(SbColor(0.18f, 0.2f, 0.24f));
+  // Translucent objects and ghost hands drawn back to front after the opaque ones, so fingers
+  // inside a glass stay visible and no screen-door pattern crosses it.
+  viewer_->setTransparencyType(SoGLRenderAction::SORTED_OBJECT_BLEND);
 
+  live_grasps_ = new LiveFinalGrasps(this);
+  connect(live_grasps_, &LiveFinalGrasps::ready, this, &MainWindow::showLiveGrasps);
   planner_ = new PlannerDialog(this);
   eigengrasps_ = new EigengraspDialog(this);
   connect(planner_, &PlannerDialog::progressed, this, &MainWindow::onProgress);
@@ -133,6 +141,11 @@ MainWindow::MainWindow(std::unique_ptr<GraspActions> grasp_actions, QWidget* par
     updateLabel();
   });
   connect(planner_, &PlannerDialog::planFinished, this, &MainWindow::onPlanFinished);
+  connect(planner_, &PlannerDialog::planStarted, this, [this] {
+    live_grasps_->cancel();
+    if (scene_) scene_->clearFinalGrasps();
+    last_live_submit_ = {};
+  });
   connect(planner_, &PlannerDialog::planFailed, this,
           [this](const QString& message) { report(tr("Planning failed"), message); });
   connect(planner_, &PlannerDialog::executeGraspRequested, this,
@@ -383,6 +396,7 @@ void MainWindow::adopt(std::shared_ptr<const GraspProblem> problem, const QStrin
                        const QString& object_id) {
   // A plan of the old problem would fill the table with states of another hand.
   planner_->runner().stopAndWait();
+  live_grasps_->cancel();
   install(std::move(problem), hand_id, object_id);
   if (QFileInfo(hand_id).isFile()) rememberRecent(kRecentHands, hand_id);
   if (QFileInfo(object_id).isFile()) rememberRecent(kRecentObjects, object_id);
@@ -394,6 +408,7 @@ void MainWindow::install(std::shared_ptr<const GraspProblem> problem, const QStr
   scene_slot_->removeAllChildren();
   scene_ = std::move(scene);
   scene_slot_->addChild(scene_->root());
+  scene_->setLabelColour({0.92f, 0.93f, 0.96f});  // on the viewer's dark background
   scene_->setVirtualContactsVisible(show_virtual_->isChecked());
   scene_->setFrictionConesVisible(show_cones_->isChecked());
   scene_->setPopulationVisible(show_population_->isChecked());
@@ -506,6 +521,12 @@ void MainWindow::onProgress(const PlanProgress& p) {
   if (!p.snapshot.best.empty() && p.snapshot.best.front().state != followed_state_) {
     followed_state_ = p.snapshot.best.front().state;
     setHandState(followed_state_);
+    // Closed into final grasps off this thread, at most about twice a second.
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_live_submit_ >= std::chrono::milliseconds(kLiveGraspPeriodMs)) {
+      last_live_submit_ = now;
+      live_grasps_->submit(problem_, p.snapshot.best);
+    }
   }
   updateLabel(tr("%1, %2 evaluations, best %3")
                   .arg(planner_->readout(p.snapshot).counter)
@@ -513,8 +534,34 @@ void MainWindow::onProgress(const PlanProgress& p) {
                   .arg(p.snapshot.best_energy, 0, 'g', 6));
 }
 
+void MainWindow::showLiveGrasps(const std::vector<RankedFinalGrasp>& grasps) {
+  if (!scene_ || !planner_->running()) return;
+  scene_->setFinalGrasps(ghostsOf(grasps, -1));
+}
+
+std::vector<render::GhostGrasp> MainWindow::ghostsOf(const std::vector<RankedFinalGrasp>& grasps,
+                                                     int skip) const {
+  std::vector<render::GhostGrasp> ghosts;
+  for (std::size_t i = 0; i < grasps.size(); ++i) {
+    if (static_cast<int>(i) == skip) continue;
+    const evograsp::FinalGrasp& f = grasps[i].grasp;
+    render::GhostGrasp g;
+    g.X_OH = f.grasp.X_OH;
+    g.X_HL = f.grasp.X_HL;
+    g.force_closure = f.quality.force_closure;
+    g.label = g.force_closure ? tr("ε %1  ν %2")
+                                    .arg(f.quality.epsilon, 0, 'f', 3)
+                                    .arg(f.quality.volume, 0, 'f', 3)
+                                    .toStdString()
+                              : tr("no force closure").toStdString();
+    ghosts.push_back(std::move(g));
+  }
+  return ghosts;
+}
+
 void MainWindow::onPlanFinished(const PlanResult& r) {
   followed_state_.clear();
+  live_grasps_->cancel();
   // As GraspIt! does after a plan, show the best pre-grasp; then, when the plan closed one into
   // force closure, the best such final grasp, closed, with its contacts.
   if (!r.best.empty()) planner_->bestTable()->selectRow(0);
@@ -532,6 +579,12 @@ void MainWindow::onPlanFinished(const PlanResult& r) {
     shown.volume = closure->grasp.quality.volume;
     showFinalGrasp(shown);
   }
+  // The plan's own final grasps replace the live ones; the one in the solid hand is not repeated.
+  scene_->setFinalGrasps(ghostsOf(
+      r.final_grasps,
+      closure == r.final_grasps.end() ? -1 : static_cast<int>(closure - r.final_grasps.begin())));
+  // The population has gathered at the object: frame what it found.
+  resetCamera();
   const QString done = planner_->finishText(r);
   updateLabel(closure == r.final_grasps.end()
                   ? tr("%1; no final grasp in force closure").arg(done)
@@ -563,8 +616,16 @@ void MainWindow::resetCamera() {
   if (!scene_) return;
   // Objects stand on z (GraspIt!'s convention): look at them from the side, a little above.
   camera_->orientation.setValue(SbVec3f(1, 0, 0), 1.22f);
-  camera_->viewAll(scene_->content(), viewer_->getViewportRegion(),
-                   0.7f);  // bounding spheres are loose
+  camera_->viewAll(scene_->framing(), viewer_->getViewportRegion());
+  // viewAll fits the bounding sphere, which is loose around a box (the object fills under half
+  // of the view): come closer, so that the box itself fills most of it. The examiner viewer
+  // sets the clipping planes anew for every frame.
+  constexpr float kCloser = 0.6f;
+  SbVec3f forward;
+  camera_->orientation.getValue().multVec(SbVec3f(0, 0, -1), forward);
+  const float distance = camera_->focalDistance.getValue();
+  camera_->position = camera_->position.getValue() + forward * (distance * (1 - kCloser));
+  camera_->focalDistance = distance * kCloser;
   viewer_->saveHomePosition();
 }
 

@@ -5,6 +5,7 @@
 #include <QImage>
 #include <QMainWindow>
 #include <QString>
+#include <chrono>
 #include <functional>
 #include <memory>
 #include <vector>
@@ -27,12 +28,14 @@ class SoDragger;
 
 namespace evograsp::render {
 class GraspScene;
-}
+struct GhostGrasp;
+}  // namespace evograsp::render
 
 namespace evograsp::ui {
 
 class EigengraspDialog;
 class PlannerDialog;
+class LiveFinalGrasps;
 class ProblemLoader;
 struct PlanProgress;
 
@@ -133,6 +136,10 @@ class MainWindow final : public QMainWindow {
   void fillRecentMenu();
   void onProgress(const PlanProgress& progress);
   void onPlanFinished(const PlanResult& result);
+  void showLiveGrasps(const std::vector<RankedFinalGrasp>& grasps);
+  // The translucent hands of `grasps`, labelled with ε and ν, without entry `skip` (-1: none).
+  std::vector<render::GhostGrasp> ghostsOf(const std::vector<RankedFinalGrasp>& grasps,
+                                           int skip) const;
   bool mayReplaceRun();
   void onDragged();
   void syncDragger();
@@ -148,6 +155,9 @@ class MainWindow final : public QMainWindow {
   ErrorReporter reporter_;
   Confirmer confirmer_;
   std::vector<double> followed_state_;  // the best state the hand shows during a run
+  static constexpr int kLiveGraspPeriodMs = 500;
+  LiveFinalGrasps* live_grasps_ = nullptr;
+  std::chrono::steady_clock::time_point last_live_submit_{};
 
   std::shared_ptr<const GraspProblem> problem_;
   std::unique_ptr<EvaluationScratch> scratch_;  // GUI-thread evaluations (collision colour)

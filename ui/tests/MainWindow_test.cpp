@@ -184,6 +184,22 @@ class MainWindowTest : public QObject {
     QVERIFY(!window_->scene()->handColliding());
     QVERIFY(window_->scene()->contactMarkerCount() > 0);
     QVERIFY(window_->qualityLabel()->text().contains("ε = "));
+    // The other final grasps stay as labelled ghosts; the camera frames what was found.
+    QCOMPARE(window_->scene()->finalGraspCount(), static_cast<int>(r.final_grasps.size()) - 1);
+    QTest::qWait(100);
+    const QImage view = window_->grabView();
+    const QRgb background = view.pixel(view.width() - 2, view.height() - 2);
+    int top = view.height(), bottom = -1;
+    for (int y = view.height() / 6; y < view.height(); ++y)  // below the text label
+      for (int x = 0; x < view.width(); x += 2)
+        if (view.pixel(x, y) != background) {
+          top = std::min(top, y);
+          bottom = std::max(bottom, y);
+        }
+    QVERIFY2(
+        bottom - top >= view.height() / 2,
+        qPrintable(
+            QString("the scene spans rows %1-%2 of %3").arg(top).arg(bottom).arg(view.height())));
     // Throttled: at most 30 reports a second, plus the final one.
     QVERIFY(reports.count() >= 1);
     QVERIFY2(reports.count() <= 30.0 * r.seconds + 2,
@@ -210,8 +226,12 @@ class MainWindowTest : public QObject {
     QVERIFY(dialog().start());
     QTRY_VERIFY_WITH_TIMEOUT(generationShown() >= 3, 60000);
 
-    // The curves and the hand follow the run while it goes.
+    // The curves, the hand and the final grasps follow the run while it goes.
     QVERIFY(dialog().chart()->onlinePointCount() > 0);
+    QTRY_VERIFY_WITH_TIMEOUT(window_->scene()->finalGraspCount() > 0, 30000);
+    QVERIFY(dialog().running());
+    for (const std::string& label : window_->scene()->finalGraspLabels())
+      QVERIFY2(label.rfind("ε ", 0) == 0 || label == "no force closure", label.c_str());
     QVERIFY(!window_->handColliding());
     QVERIFY(child<QLabel>("generationLabel")->text().endsWith(" / 1,000,000"));
     QVERIFY(!child<QLabel>("etaLabel")->text().isEmpty());

@@ -176,6 +176,33 @@ TEST(GraspScene, PopulationFromASnapshotFollowsTheSearchSpace) {
   EXPECT_THROW(scene.setPopulation(space, snapshot), InvalidArgument);
 }
 
+TEST(GraspScene, FinalGraspsAreLabelledGhostHands) {
+  const HandModel hand = tinyHand();
+  GraspScene scene(hand, cube());
+  HandState state(hand);
+  setDofValues(hand, Eigen::VectorXd::Constant(1, 0.3), state);
+  render::GhostGrasp closed;
+  closed.X_OH = at(0, 0, 50);
+  closed.X_HL = state.X_HL;
+  closed.label = "ε 0.203  ν 0.189";
+  closed.force_closure = true;
+  render::GhostGrasp open = closed;
+  open.label = "no force closure";
+  open.force_closure = false;
+  scene.setFinalGrasps({closed, open});
+  EXPECT_EQ(scene.finalGraspCount(), 2);
+  EXPECT_EQ(scene.finalGraspLabels(), (std::vector<std::string>{closed.label, open.label}));
+  // Each ghost is the hand, where its grasp put it.
+  const SbBox3f ghosts = bounds(scene, "final_grasps");
+  EXPECT_GT(ghosts.getMax()[2], 49.0);
+  scene.setFinalGrasps({closed});
+  EXPECT_EQ(scene.finalGraspCount(), 1);
+  closed.X_HL.pop_back();
+  EXPECT_THROW(scene.setFinalGrasps({closed}), InvalidArgument);
+  scene.clearFinalGrasps();
+  EXPECT_EQ(scene.finalGraspCount(), 0);
+}
+
 TEST(GraspScene, ContactsGetMarkersAndFrictionConesOpeningOutOfTheObject) {
   GraspScene scene(tinyHand(), cube());
   GraspContact top;

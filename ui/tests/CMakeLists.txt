@@ -10,7 +10,8 @@ function(evograsp_gui_test name)
   set_target_properties(${name} PROPERTIES AUTOMOC ON)
   target_link_libraries(${name} PRIVATE evograsp_ui Qt5::Test evograsp_warnings)
   target_link_options(${name} PRIVATE "LINKER:--as-needed")  # no OSMesa next to GLX
-  target_compile_definitions(${name} PRIVATE EVOGRASP_GUI_EXE="$<TARGET_FILE:evograsp>")
+  target_compile_definitions(${name} PRIVATE EVOGRASP_GUI_EXE="$<TARGET_FILE:evograsp>"
+                             EVOGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(${name} evograsp)
   add_test(NAME ui.${name} COMMAND "${EVOGRASP_GUI_TEST_RUNNER}" "$<TARGET_FILE:${name}>")
   set_tests_properties(ui.${name} PROPERTIES TIMEOUT ${evograsp_gui_test_timeout} RESOURCE_LOCK xvfb

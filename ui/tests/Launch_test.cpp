@@ -1,5 +1,7 @@
 // evograsp as scripts use it: a planned screenshot, and errors on stderr with a non-zero exit.
 #include <QApplication>
+#include <QDir>
+#include <QFileInfo>
 #include <QImage>
 #include <QProcess>
 #include <QTemporaryDir>
@@ -43,6 +45,36 @@ class LaunchTest : public QObject {
     QImage image(png);
     QString why;
     QVERIFY2(test::looksRendered(image, &why), qPrintable(why));
+  }
+
+  // The README's main job with a display: the window plans at once, without a click.
+  void runMainPlansAtOnceWithADisplay() {
+    QTemporaryDir dir;
+    const QString png = dir.filePath("main.png");
+    QProcess p;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    QVERIFY2(env.contains("DISPLAY"), "the GUI test runner provides a display");
+    env.insert("BUILD_DIR", QFileInfo(EVOGRASP_GUI_EXE).absoluteDir().absoluteFilePath(".."));
+    p.setProcessEnvironment(env);
+    p.start(QString(EVOGRASP_SOURCE_DIR) + "/scripts/run-main.sh",
+            {"--generations", "20", "--screenshot", png, "--quit"});
+    QVERIFY(p.waitForFinished(240000));
+    const QString err = QString::fromLocal8Bit(p.readAllStandardError());
+    QVERIFY2(p.exitStatus() == QProcess::NormalExit && p.exitCode() == 0, qPrintable(err));
+    QVERIFY2(err.contains("generations"), qPrintable(err));
+    const QImage image(png);
+    QString why;
+    QVERIFY2(test::looksRendered(image, &why), qPrintable(why));
+    // Planning happened in the view: the elitists glow red, the final grasps are green ghosts.
+    int red = 0, green = 0;
+    for (int y = 0; y < image.height(); ++y)
+      for (int x = 0; x < image.width(); ++x) {
+        const QColor c = image.pixelColor(x, y);
+        red += c.red() > 150 && c.green() < 90 && c.blue() < 90;
+        green += c.green() > c.red() + 40 && c.green() > c.blue() + 40;
+      }
+    QVERIFY2(red > 20 && green > 200,
+             qPrintable(QString("red pixels %1, green pixels %2").arg(red).arg(green)));
   }
 
   void badHandFailsOnStderr() {

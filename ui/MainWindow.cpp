@@ -21,6 +21,7 @@
 #include <QMessageBox>
 #include <QOpenGLWidget>
 #include <QProgressBar>
+#include <QScreen>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTableWidget>
@@ -285,10 +286,8 @@ void MainWindow::buildMenus() {
   }
 
   QMenu* plan = menuBar()->addMenu(tr("&Planner"));
-  QAction* planner = plan->addAction(tr("&EigenGrasp planner…"), this, [this] {
-    planner_->show();
-    planner_->raise();
-  });
+  QAction* planner =
+      plan->addAction(tr("&EigenGrasp planner…"), this, &MainWindow::showPlannerBeside);
   planner->setObjectName("plannerAction");
 
   QToolBar* tools = addToolBar(tr("Main"));
@@ -296,6 +295,26 @@ void MainWindow::buildMenus() {
   for (QAction* a : {open_hand, open_object, planner, eigen, reset, screenshot})
     tools->addAction(a);
   tools->addAction(move_hand_);
+}
+
+void MainWindow::showPlannerBeside() {
+  planner_->show();
+  planner_->raise();
+  const QScreen* screen = this->screen();
+  if (!screen) return;
+  const QRect room = screen->availableGeometry();
+  const QRect window = frameGeometry();
+  const QSize panel = planner_->frameGeometry().size().boundedTo(room.size());
+  // Right of the window, else left of it; when neither side has room, the window gives way.
+  int x = window.right() + 1;
+  if (x + panel.width() > room.right() + 1) x = window.left() - panel.width();
+  if (x < room.left()) {
+    const int width = std::max(480, room.width() - panel.width());
+    resize(width - (window.width() - this->width()), height());
+    move(room.left(), window.top());
+    x = room.left() + frameGeometry().width();
+  }
+  planner_->move(x, std::max(room.top(), window.top()));
 }
 
 void MainWindow::setErrorReporter(ErrorReporter reporter) {

@@ -98,6 +98,8 @@ class MainWindow final : public QMainWindow {
   render::GraspScene* scene() const { return scene_.get(); }
   std::shared_ptr<const GraspProblem> problem() const { return problem_; }
   PlannerDialog* plannerDialog() const { return planner_; }
+  // Planner ▸ EigenGrasp planner: the dialog beside the window, never over the 3D view.
+  void showPlannerBeside();
   EigengraspDialog* eigengraspDialog() const { return eigengrasps_; }
   SoQtExaminerViewer* viewer() const { return viewer_; }
   SoTransformerDragger* dragger() const { return dragger_; }

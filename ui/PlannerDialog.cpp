@@ -16,6 +16,7 @@
 #include <QThread>
 #include <QVBoxLayout>
 
+#include <cmath>
 #include <iostream>
 
 #include "core/Errors.h"
@@ -36,10 +37,22 @@ QString number(double x, int precision = 6) {
   return std::isfinite(x) ? QLocale::c().toString(x, 'g', precision) : QStringLiteral("—");
 }
 
-QString stateText(const std::vector<double>& state) {
-  QStringList parts;
-  for (double v : state) parts << QLocale::c().toString(v, 'f', 3);
-  return parts.join(QStringLiteral("  "));
+// A search variable as the best list shows it: named with its unit, angles in degrees.
+struct VariableColumn {
+  QString header;
+  double scale = 1.0;
+};
+
+VariableColumn variableColumn(int index, const std::string& name) {
+  if (index < SearchSpace::kTheta) return {QString::fromStdString(name) + " mm", 1.0};
+  if (index < SearchSpace::kFirstAmplitude) {
+    const QString symbol = name == "theta"   ? "θ"
+                           : name == "phi"   ? "φ"
+                           : name == "alpha" ? "α"
+                                             : QString::fromStdString(name);
+    return {symbol + " °", 180.0 / M_PI};
+  }
+  return {QString::fromStdString(name).remove(' '), 1.0};
 }
 
 // Reasons are phrased once here so the field, the status line and the tests agree.
@@ -246,14 +259,13 @@ void PlannerDialog::buildUi() {
     left->addWidget(w);
   left->addWidget(validation_);
   left->addLayout(buttons);
-  left->addWidget(progress);
   left->addStretch();
 
   auto* best = new QGroupBox(tr("Best list"));
   auto* best_layout = new QVBoxLayout(best);
-  best_table_ = new QTableWidget(0, 3);
+  best_table_ = new QTableWidget(0, 2);
   best_table_->setObjectName("bestTable");
-  best_table_->setHorizontalHeaderLabels({tr("#"), tr("energy"), tr("state")});
+  best_table_->setHorizontalHeaderLabels({tr("#"), tr("energy")});
   best_table_->setSelectionBehavior(QAbstractItemView::SelectRows);
   best_table_->setSelectionMode(QAbstractItemView::SingleSelection);
   best_table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -276,7 +288,10 @@ void PlannerDialog::buildUi() {
   best_layout->addWidget(execute_button_);
   chart_ = new PerformanceChart;
 
+  // Progress heads the right column: the left one holds the settings, and the two stay about
+  // as tall, so the dialog fits beside the main window on a laptop screen.
   auto* right = new QVBoxLayout;
+  right->addWidget(progress);
   right->addWidget(best, 1);
   right->addWidget(chart_, 1);
 
@@ -557,12 +572,25 @@ void PlannerDialog::onFailed(const QString& message) {
 void PlannerDialog::fillBestTable() {
   best_table_->setRowCount(0);
   if (!result_) return;
+  // One column per search variable, named with its unit.
+  std::vector<VariableColumn> columns;
+  QStringList headers{tr("#"), tr("energy")};
+  if (problem_)
+    for (int i = 0; i < problem_->space().size(); ++i) {
+      columns.push_back(variableColumn(i, problem_->space().range(i).name));
+      headers << columns.back().header;
+    }
+  best_table_->setColumnCount(headers.size());
+  best_table_->setHorizontalHeaderLabels(headers);
   best_table_->setRowCount(static_cast<int>(result_->best.size()));
   for (int row = 0; row < best_table_->rowCount(); ++row) {
     const ScoredState& b = result_->best[static_cast<std::size_t>(row)];
     best_table_->setItem(row, 0, new QTableWidgetItem(QString::number(row + 1)));
     best_table_->setItem(row, 1, new QTableWidgetItem(number(b.energy)));
-    best_table_->setItem(row, 2, new QTableWidgetItem(stateText(b.state)));
+    for (std::size_t i = 0; i < b.state.size() && i < columns.size(); ++i)
+      best_table_->setItem(row, static_cast<int>(i) + 2,
+                           new QTableWidgetItem(QLocale::c().toString(b.state[i] * columns[i].scale,
+                                                                      'f', i < 6 ? 1 : 3)));
   }
   best_table_->resizeColumnsToContents();
 }

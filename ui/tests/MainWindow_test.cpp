@@ -12,6 +12,7 @@
 #include <QLineEdit>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QScreen>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QStandardItemModel>
@@ -165,6 +166,16 @@ class MainWindowTest : public QObject {
     QCOMPARE(window_->scene()->redArrowCount(), GeneticParameters::kElitists);
     QVERIFY(dialog().bestTable()->rowCount() > 0);
     QCOMPARE(dialog().bestTable()->rowCount(), static_cast<int>(r.best.size()));
+    // Named variables with units: Tx mm … θ ° … EG0; angles shown in degrees.
+    QTableWidget* table = dialog().bestTable();
+    QStringList headers;
+    for (int c = 0; c < table->columnCount(); ++c)
+      headers << table->horizontalHeaderItem(c)->text();
+    QCOMPARE(headers.mid(0, 8),
+             QStringList({"#", "energy", "Tx mm", "Ty mm", "Tz mm", "θ °", "φ °", "α °"}));
+    QCOMPARE(headers.last(), QString("EG%1").arg(window_->problem()->space().amplitudeCount() - 1));
+    QCOMPARE(table->item(0, 5)->text().toDouble(),
+             std::round(r.best[0].state[SearchSpace::kTheta] * 180 / M_PI * 10) / 10);
     QVERIFY(dialog().chart()->pointCount() > 0);
     QVERIFY(dialog().chart()->energyAxisTitle().contains("lower is better"));
     // Progress in the planner's unit against its limit, the same words in the view's label.
@@ -337,6 +348,23 @@ class MainWindowTest : public QObject {
     QCOMPARE(dialog().bestTable()->rowCount(), rows);
     QCOMPARE(dialog().settings().genetic.population, 20);
     QCOMPARE(dialog().settings().seed, std::uint64_t{7});
+  }
+
+  // The planner panel sits beside the 3D view, never over it, and fits on the screen.
+  void plannerPanelSitsBesideTheView() {
+    window_->showPlannerBeside();
+    QTest::qWait(50);
+    const QRect window = window_->frameGeometry(), panel = dialog().frameGeometry();
+    QVERIFY2(!window.intersects(panel), qPrintable(QString("window %1,%2 %3x%4, panel %5,%6 %7x%8")
+                                                       .arg(window.x())
+                                                       .arg(window.y())
+                                                       .arg(window.width())
+                                                       .arg(window.height())
+                                                       .arg(panel.x())
+                                                       .arg(panel.y())
+                                                       .arg(panel.width())
+                                                       .arg(panel.height())));
+    QVERIFY(panel.height() <= window_->screen()->availableGeometry().height());
   }
 
   // Threads default to every core, and the last Start's settings come back in a new dialog.

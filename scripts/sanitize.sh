@@ -17,7 +17,13 @@ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DEVOGRASP_BUI
   -DCMAKE_SHARED_LINKER_FLAGS="$sanitizers" >/dev/null
 cmake --build "$build" -j2
 
-export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:detect_stack_use_after_return=1}
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:detect_stack_use_after_return=1:verify_asan_link_order=0}
+# Mesa's software GL driver is loaded with the first GL context and unloaded with the display,
+# before LeakSanitizer looks: what it still holds then shows as leaks from an "<unknown module>"
+# that no suppression can name. Preloaded, it stays mapped to the end and its memory stays
+# reachable. (verify_asan_link_order=0 lets it come before the ASan runtime.)
+swrast="/usr/lib/$(gcc -print-multiarch)/dri/swrast_dri.so"
+if [ -f "$swrast" ]; then export LD_PRELOAD="$swrast${LD_PRELOAD:+:$LD_PRELOAD}"; fi
 export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$root/scripts/lsan.supp:print_suppressions=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 start=$(date +%s)

@@ -157,22 +157,13 @@ MeshDistanceField::MeshDistanceField(const TriangleMesh& mesh, Options options, 
   allocate(fine_);
   if (options.coarse_margin_mm > options.margin_mm) {
     if (options.mid_margin_mm > options.margin_mm &&
-        options.mid_margin_mm < options.coarse_margin_mm) {
-      layout(mid_, options.mid_margin_mm, options.mid_cell_mm, kMaxMidCells);
-      mid_.has_inner = true;
-      mid_.inner_box = fine_.bounds();
-      mid_.with_planes = true;
-      allocate(mid_);
-      if (overBudget(mid_, kMaxMidBytes)) mid_ = Grid{};
-    }
+        options.mid_margin_mm < options.coarse_margin_mm)
+      layoutOuter(mid_, options.mid_margin_mm, options.mid_cell_mm, kMaxMidCells, kMaxMidBytes,
+                  false, true);
     // Empty inside the fine grid alone, as before the middle grid existed: its centre bounds
     // feed distanceLowerBound, which must not change with the middle grid.
-    layout(coarse_, options.coarse_margin_mm, options.coarse_cell_mm, kMaxCoarseCells);
-    coarse_.has_inner = true;
-    coarse_.inner_box = fine_.bounds();
-    coarse_.refine = true;
-    allocate(coarse_);
-    if (overBudget(coarse_, kMaxCoarseBytes)) coarse_ = Grid{};
+    layoutOuter(coarse_, options.coarse_margin_mm, options.coarse_cell_mm, kMaxCoarseCells,
+                kMaxCoarseBytes, true, false);
   }
   if (fill == FieldFill::Now) fillAll(pool);
 }
@@ -203,6 +194,17 @@ void MeshDistanceField::layout(Grid& grid, double margin, double cell,
   // Centred on the mesh so the rounding up of the cell count is shared by both sides.
   grid.origin = mesh_bounds_.center() - 0.5 * dims.cast<double>() * cell;
   grid.bricks = (dims.array() + 3) / 4;
+}
+
+void MeshDistanceField::layoutOuter(Grid& grid, double margin, double cell, std::size_t max_cells,
+                                    std::size_t max_bytes, bool refine, bool planes) {
+  layout(grid, margin, cell, max_cells);
+  grid.has_inner = true;
+  grid.inner_box = fine_.bounds();
+  grid.refine = refine;
+  grid.with_planes = planes;
+  allocate(grid);
+  if (overBudget(grid, max_bytes)) grid = Grid{};
 }
 
 void MeshDistanceField::allocate(Grid& grid) {

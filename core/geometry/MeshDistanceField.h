@@ -245,6 +245,9 @@ class MeshDistanceField {
 
   void buildBvh();
   void layout(Grid& grid, double margin, double cell, std::size_t max_cells) const;
+  // A middle or outer grid around the fine one, or none (Grid{}) past its memory budget.
+  void layoutOuter(Grid& grid, double margin, double cell, std::size_t max_cells,
+                   std::size_t max_bytes, bool refine, bool planes);
   // Sizes the per-brick arrays of a laid-out grid; no brick is filled.
   static void allocate(Grid& grid);
   // Whether a middle or outer grid would pass its memory budget, estimated (deterministically)

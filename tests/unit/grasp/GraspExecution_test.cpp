@@ -168,19 +168,8 @@ TEST(GraspExecution, BreakawayKeepsTheDistalJointClosing) {
   // Frozen proximal joint below the DOF; the distal joint followed the DOF further.
   EXPECT_LT(g.joint_values[proximal], g.dofs[1] - 0.05);
   EXPECT_NEAR(g.joint_values[distal], ratio * g.dofs[1], 1e-9);
-}
-
-// A closed grasp is its joint values: at them the blocked finger touches the post and is legal;
-// rebuilt from its DOFs alone, the frozen proximal link would swing on into the post.
-TEST(GraspExecution, TheClosedPostureIsItsJointValuesNotItsDofs) {
-  HandModel hand = barrett();
-  const GraspProblem p(std::move(hand), objectFrom(box({15, 60, 20}, {35, 75, 80}), "post"));
-  EvaluationScratch s(p);
-  GraspExecutionOptions o;
-  o.approach = false;
-  const ExecutedGrasp g =
-      executeGrasp(p, Eigen::Isometry3d::Identity(), Eigen::Vector4d(0, 0, 0, 0), o, s);
-  ASSERT_FALSE(g.stopped_links.empty());
+  // So the closed grasp is its joint values: at them the blocked finger touches the post and is
+  // legal; rebuilt from its DOFs alone, the frozen proximal link would swing on into the post.
   EXPECT_TRUE(evaluateJoints(p, g.X_OH, g.dofs, g.joint_values, s).legal);
   EXPECT_FALSE(evaluatePose(p, g.X_OH, g.dofs, s).legal);
   EXPECT_THROW(evaluateJoints(p, g.X_OH, g.dofs, g.dofs, s), InvalidArgument);

@@ -4,6 +4,7 @@
 #include "app/cli/ProblemArgs.h"
 #include "app/cli/StatesFile.h"
 #include "core/Errors.h"
+#include "core/evaluation/PreGraspEvaluator.h"
 #include "core/grasp/FinalGrasp.h"
 
 namespace evograsp::cli {
@@ -16,6 +17,10 @@ nlohmann::json qualityJson(const GraspProblem& problem, const StatePlacement& p,
   const FinalGrasp f = evaluateFinalGrasp(problem, p.X_OH, p.dofs, options, scratch, wrench_space);
   nlohmann::json result = finalGraspJson(f, problem.hand());
   result["joint_values"] = vectorJson(f.grasp.joint_values);
+  // The closed posture touches the object without entering it (the same test as `energy`).
+  result["legal"] =
+      !f.grasp.pre_grasp_collides &&
+      evaluateJoints(problem, f.grasp.X_OH, f.grasp.dofs, f.grasp.joint_values, scratch).legal;
   result["pre_grasp_collides"] = f.grasp.pre_grasp_collides;
   result["approach_mm"] = f.grasp.approach_mm;
   result["approach_made_contact"] = f.grasp.approach_made_contact;

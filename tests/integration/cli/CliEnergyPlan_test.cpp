@@ -217,6 +217,8 @@ TEST(CliPlan, FinalGraspsAreRankedDistinctAndRescoredByQuality) {
     EXPECT_EQ(quality["energy"], g["energy"]);
     EXPECT_EQ(quality["contacts"].size(), g["contacts"].size());
     EXPECT_EQ(quality["pose"], g["pose"]);
+    EXPECT_EQ(quality["joints"], g["joints"]);
+    EXPECT_TRUE(quality["legal"].get<bool>());
   }
   // Distinct pre-grasps: every two differ by more than 10 mm or 10° in hand pose.
   for (std::size_t a = 0; a < finals.size(); ++a)

@@ -8,13 +8,16 @@
 namespace evograsp::ui {
 
 nlohmann::json sessionJson(const Session& s, const SearchSpace& space) {
-  nlohmann::json out = {{"format", "evograsp-session"},
-                        {"version", 1},
-                        {"hand", s.hand},
-                        {"object", s.object},
-                        {"planner", plannerName(s.settings.planner)},
-                        {"parameters", parametersJson(s.settings, space)},
-                        {"seed", s.settings.seed}};
+  nlohmann::json out = {
+      {"format", "evograsp-session"},
+      {"version", 1},
+      {"hand", s.hand},
+      {"object", s.object},
+      {"planner", plannerName(s.settings.planner)},
+      {"parameters", parametersJson(s.settings, space)},
+      {"seed", s.settings.seed},
+      // Empty: the default (preset when the hand has virtual contacts).
+      {"contacts", s.settings.contacts ? contactModeName(*s.settings.contacts) : ""}};
   if (s.result) writePlanResults(*s.result, space, out);
   return out;
 }
@@ -31,6 +34,8 @@ Session sessionFromJson(const nlohmann::json& j) {
     const auto seed = j.value("seed", std::uint64_t{1});
     s.settings = settingsFromJson(j.value("planner", std::string("ga")),
                                   j.value("parameters", nlohmann::json::object()), seed);
+    if (const std::string mode = j.value("contacts", std::string()); !mode.empty())
+      s.settings.contacts = parseContactMode(mode);
     if (j.contains("best")) {
       try {
         s.result = planResultsFromJson(j);

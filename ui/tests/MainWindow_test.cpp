@@ -326,6 +326,8 @@ class MainWindowTest : public QObject {
 
   void sessionRoundTrip() {
     const QString file = dir_.filePath("session.json");
+    auto* contacts = child<QComboBox>("contacts");
+    contacts->setCurrentIndex(contacts->findData("live"));
     QVERIFY(window_->saveSession(file));
     QFile f(file);
     QVERIFY(f.open(QIODevice::ReadOnly));
@@ -348,6 +350,10 @@ class MainWindowTest : public QObject {
     QCOMPARE(dialog().bestTable()->rowCount(), rows);
     QCOMPARE(dialog().settings().genetic.population, 20);
     QCOMPARE(dialog().settings().seed, std::uint64_t{7});
+    // The contact mode travels with the session.
+    QCOMPARE(j["contacts"].toString(), QString("live"));
+    QVERIFY(dialog().settings().contacts == ContactMode::Live);
+    contacts->setCurrentIndex(contacts->findData(""));
   }
 
   // The planner panel sits beside the 3D view, never over it, and fits on the screen.

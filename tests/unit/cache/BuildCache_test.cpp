@@ -9,6 +9,7 @@
 #include <random>
 #include <sstream>
 
+#include "core/Errors.h"
 #include "core/cache/ByteStream.h"
 #include "core/cache/CachedDistanceField.h"
 #include "core/geometry/PrimitiveMeshes.h"
@@ -139,6 +140,42 @@ TEST(MeshDistanceFieldImage, EveryTruncationIsRefused) {
   bad.insert(bad.end(), extra.bytes().begin(), extra.bytes().end());
   ByteReader trailing(bad.data(), bad.size());
   EXPECT_THROW(MeshDistanceField::fromBytes(trailing), CacheFormatError);
+}
+
+// The cache checks a payload's hash before decoding it, so only a crafted file gets this far;
+// still, no single changed byte may make a field that reads out of bounds (the sanitizer build
+// runs this too): each image is refused, or answers queries and fills its missing bricks.
+TEST(MeshDistanceFieldImage, ChangedBytesAreRefusedOrStaySafe) {
+  const MeshDistanceField lazy(sphereMesh(), smallOptions(), nullptr, FieldFill::OnDemand);
+  for (int i = 0; i < 40; ++i) lazy.closest(Eigen::Vector3d(5 + 2 * i, -3, 40 + i));
+  const std::vector<std::uint8_t> image = imageOf(lazy);
+  std::mt19937 rng(3);
+  std::uniform_int_distribution<std::size_t> at(0, image.size() - 1);
+  std::uniform_int_distribution<int> bit(0, 7);
+  int refused = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    std::vector<std::uint8_t> bad = image;
+    bad[at(rng)] ^= static_cast<std::uint8_t>(1 << bit(rng));
+    ByteReader in(bad.data(), bad.size());
+    std::unique_ptr<MeshDistanceField> field;
+    try {
+      field = MeshDistanceField::fromBytes(in);
+    } catch (const CacheFormatError&) {
+      ++refused;
+      continue;
+    }
+    for (int k = 0; k < 20; ++k) {
+      const Eigen::Vector3d p(5 + 7 * k - 70, -3 + 3 * k, 40 - 5 * k);
+      try {
+        const ClosestPointResult r = field->closest(p);
+        EXPECT_TRUE(r.triangle >= -1);
+        field->tightLowerBound(p);
+      } catch (const InvalidArgument&) {
+        // A changed geometry value may put a query outside everything (non-finite).
+      }
+    }
+  }
+  EXPECT_GT(refused, 0);
 }
 
 TEST(ContentHash, SeparatesInputsAndIsStable) {

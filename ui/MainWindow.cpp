@@ -127,9 +127,10 @@ MainWindow::MainWindow(std::unique_ptr<GraspActions> grasp_actions, QWidget* par
   viewer_root_->addChild(dragger_switch_);
   viewer_->setSceneGraph(viewer_root_);
   viewer_->setBackgroundColor(SbColor(0.18f, 0.2f, 0.24f));
-  // Translucent objects and ghost hands drawn back to front after the opaque ones, so fingers
-  // inside a glass stay visible and no screen-door pattern crosses it.
-  viewer_->setTransparencyType(SoGLRenderAction::SORTED_OBJECT_BLEND);
+  // Translucent objects and ghost hands drawn back to front after the opaque ones, triangle by
+  // triangle: fingers inside a glass stay visible, and the glass's inner faces no longer show
+  // as radial lines across it.
+  viewer_->setTransparencyType(SoGLRenderAction::SORTED_OBJECT_SORTED_TRIANGLE_BLEND);
 
   live_grasps_ = new LiveFinalGrasps(this);
   connect(live_grasps_, &LiveFinalGrasps::ready, this, &MainWindow::showLiveGrasps);

@@ -24,7 +24,9 @@ PerformanceChart::PerformanceChart(QWidget* parent)
   offline_->setName(tr("off-line performance"));
   x_->setTitleText(tr("evaluations"));
   x_->setLabelFormat("%.0f");
-  y_->setTitleText(tr("energy (lower is better)"));
+  y_->setTitleText(tr("energy"));
+  // The axis is too short for the sentence; the chart's title has room.
+  chart->setTitle(tr("Energy: lower is better"));
   chart->addAxis(x_, Qt::AlignBottom);
   chart->addAxis(y_, Qt::AlignLeft);
   for (QLineSeries* s : {best_, online_, offline_}) {
@@ -85,8 +87,8 @@ int PerformanceChart::onlinePointCount() const {
   return online_->count();
 }
 
-QString PerformanceChart::energyAxisTitle() const {
-  return y_->titleText();
+QString PerformanceChart::energyNote() const {
+  return chart()->title();
 }
 
 }  // namespace evograsp::ui

@@ -27,7 +27,7 @@ class PerformanceChart final : public QtCharts::QChartView {
   }
   int pointCount() const;
   int onlinePointCount() const;
-  QString energyAxisTitle() const;
+  QString energyNote() const;  // the chart's title: which way is better
 
  private:
   QtCharts::QLineSeries* best_;

@@ -177,7 +177,7 @@ class MainWindowTest : public QObject {
     QCOMPARE(table->item(0, 5)->text().toDouble(),
              std::round(r.best[0].state[SearchSpace::kTheta] * 180 / M_PI * 10) / 10);
     QVERIFY(dialog().chart()->pointCount() > 0);
-    QVERIFY(dialog().chart()->energyAxisTitle().contains("lower is better"));
+    QVERIFY(dialog().chart()->energyNote().contains("lower is better"));
     // Progress in the planner's unit against its limit, the same words in the view's label.
     QCOMPARE(child<QLabel>("generationLabel")->text(), QString("generation 20 / 20"));
     const QString status = child<QLabel>("statusLabel")->text();
@@ -211,6 +211,10 @@ class MainWindowTest : public QObject {
         bottom - top >= view.height() / 2,
         qPrintable(
             QString("the scene spans rows %1-%2 of %3").arg(top).arg(bottom).arg(view.height())));
+    // The README's dialog screenshot comes from here (EVOGRASP_SCREENSHOT_DIR=docs).
+    if (qEnvironmentVariableIsSet("EVOGRASP_SCREENSHOT_DIR"))
+      QVERIFY(dialog().grab().save(qEnvironmentVariable("EVOGRASP_SCREENSHOT_DIR") +
+                                   "/planner-dialog.png"));
     // Throttled: at most 30 reports a second, plus the final one.
     QVERIFY(reports.count() >= 1);
     QVERIFY2(reports.count() <= 30.0 * r.seconds + 2,

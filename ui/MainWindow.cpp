@@ -147,6 +147,7 @@ MainWindow::MainWindow(std::unique_ptr<GraspActions> grasp_actions, QWidget* par
     live_grasps_->cancel();
     if (scene_) scene_->clearFinalGrasps();
     last_live_submit_ = {};
+    live_state_.clear();
   });
   connect(planner_, &PlannerDialog::planFailed, this,
           [this](const QString& message) { report(tr("Planning failed"), message); });
@@ -367,8 +368,8 @@ void MainWindow::openObjectInBackground(const QString& spec) {
 bool MainWindow::mayReplaceRun() {
   if (!planner_->running()) return true;
   return confirmer_(tr("A plan is running"),
-                    tr("Loading another model stops the plan that is running; its results so "
-                       "far stay in the best list only until the new model is in. Load anyway?"));
+                    tr("Loading another model stops the running plan and clears its results "
+                       "(File ▸ Save session keeps them). Load anyway?"));
 }
 
 void MainWindow::setConfirmer(Confirmer confirmer) {
@@ -485,7 +486,7 @@ void MainWindow::placeHand(const Eigen::Isometry3d& X_OH, const Eigen::VectorXd&
   const Evaluation e = joint_values
                            ? evaluateJoints(*problem_, X_OH_, dofs_, *joint_values, *scratch_)
                            : evaluatePose(*problem_, X_OH_, dofs_, *scratch_);
-  const auto& X_HL = scratch_->hand.X_HL;  // filled by evaluatePose's forward kinematics
+  const auto& X_HL = scratch_->hand.X_HL;  // filled by the evaluation's forward kinematics
   scene_->setHand(X_OH_, X_HL);
   scene_->setVirtualContactsFromHand(X_OH_, X_HL);
   colliding_ = !e.legal;
@@ -541,12 +542,15 @@ void MainWindow::onProgress(const PlanProgress& p) {
   if (!p.snapshot.best.empty() && p.snapshot.best.front().state != followed_state_) {
     followed_state_ = p.snapshot.best.front().state;
     setHandState(followed_state_);
-    // Closed into final grasps off this thread, at most about twice a second.
-    const auto now = std::chrono::steady_clock::now();
-    if (now - last_live_submit_ >= std::chrono::milliseconds(kLiveGraspPeriodMs)) {
-      last_live_submit_ = now;
-      live_grasps_->submit(problem_, p.snapshot.best);
-    }
+  }
+  // Closed into final grasps off this thread, at most about twice a second; a best list the
+  // throttle held back goes at the next report, so the last one is never missed.
+  const auto now = std::chrono::steady_clock::now();
+  if (!p.snapshot.best.empty() && p.snapshot.best.front().state != live_state_ &&
+      now - last_live_submit_ >= std::chrono::milliseconds(kLiveGraspPeriodMs)) {
+    last_live_submit_ = now;
+    live_state_ = p.snapshot.best.front().state;
+    live_grasps_->submit(problem_, p.snapshot.best);
   }
   updateLabel(tr("%1, %2 evaluations, best %3")
                   .arg(planner_->readout(p.snapshot).counter)

@@ -160,6 +160,7 @@ class MainWindow final : public QMainWindow {
   static constexpr int kLiveGraspPeriodMs = 500;
   LiveFinalGrasps* live_grasps_ = nullptr;
   std::chrono::steady_clock::time_point last_live_submit_{};
+  std::vector<double> live_state_;  // the best state last sent to live_grasps_
 
   std::shared_ptr<const GraspProblem> problem_;
   std::unique_ptr<EvaluationScratch> scratch_;  // GUI-thread evaluations (collision colour)

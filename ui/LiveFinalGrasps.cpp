@@ -1,6 +1,7 @@
 #include "ui/LiveFinalGrasps.h"
 
 #include <exception>
+#include <iostream>
 
 #include "core/parallel/ThreadPool.h"
 #include "core/planners/FinalGraspStage.h"
@@ -57,8 +58,9 @@ void LiveFinalGrasps::work() {
     try {
       grasps = finalGraspsOf(*request.problem, request.problem->space(), request.best, options, 1,
                              RandomKind::LEcuyer, pool);
-    } catch (const std::exception&) {
-      // A live preview only: the plan's own final stage reports real failures.
+    } catch (const std::exception& e) {
+      // A preview only (the plan's own final stage reports to the user), but not silently.
+      std::cerr << "live final grasps: " << e.what() << "\n";
       continue;
     }
     deliver(std::move(grasps), request.epoch);

@@ -4,15 +4,7 @@
 
 namespace evograsp::ui {
 
-namespace {
-FinalGrasp run(const GraspProblem& problem, const Eigen::Isometry3d& X_OH,
-               const Eigen::VectorXd& dofs, bool approach) {
-  FinalGraspOptions options;
-  options.execution.approach = approach;
-  EvaluationScratch scratch(problem);
-  GraspWrenchSpace wrench_space;
-  const evograsp::FinalGrasp f =
-      evaluateFinalGrasp(problem, X_OH, dofs, options, scratch, wrench_space);
+FinalGrasp shownGrasp(const evograsp::FinalGrasp& f) {
   FinalGrasp g;
   g.X_OH = f.grasp.X_OH;
   g.dofs = f.grasp.dofs;
@@ -22,6 +14,16 @@ FinalGrasp run(const GraspProblem& problem, const Eigen::Isometry3d& X_OH,
   g.epsilon = f.quality.epsilon;
   g.volume = f.quality.volume;
   return g;
+}
+
+namespace {
+FinalGrasp run(const GraspProblem& problem, const Eigen::Isometry3d& X_OH,
+               const Eigen::VectorXd& dofs, bool approach) {
+  FinalGraspOptions options;
+  options.execution.approach = approach;
+  EvaluationScratch scratch(problem);
+  GraspWrenchSpace wrench_space;
+  return shownGrasp(evaluateFinalGrasp(problem, X_OH, dofs, options, scratch, wrench_space));
 }
 }  // namespace
 

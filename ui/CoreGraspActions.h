@@ -2,7 +2,14 @@
 
 #include "ui/GraspActions.h"
 
+namespace evograsp {
+struct FinalGrasp;
+}
+
 namespace evograsp::ui {
+
+// What the UI shows of core's final grasp: where it stopped, its posture, contacts and quality.
+FinalGrasp shownGrasp(const evograsp::FinalGrasp& grasp);
 
 // GraspActions on core/grasp: the same approach, closing, contact finding and wrench space as
 // `evograsp-cli quality`.

@@ -38,6 +38,7 @@
 #include "core/planners/AnnealingPlanner.h"
 #include "render/CoinInit.h"
 #include "render/GraspScene.h"
+#include "ui/CoreGraspActions.h"
 #include "ui/EigengraspDialog.h"
 #include "ui/LiveFinalGrasps.h"
 #include "ui/ModelChooser.h"
@@ -593,15 +594,7 @@ void MainWindow::onPlanFinished(const PlanResult& r) {
       std::find_if(r.final_grasps.begin(), r.final_grasps.end(),
                    [](const RankedFinalGrasp& g) { return g.grasp.quality.force_closure; });
   if (closure != r.final_grasps.end()) {
-    FinalGrasp shown;
-    shown.X_OH = closure->grasp.grasp.X_OH;
-    shown.dofs = closure->grasp.grasp.dofs;
-    shown.joint_values = closure->grasp.grasp.joint_values;
-    shown.contacts = closure->grasp.contacts;
-    shown.force_closure = true;
-    shown.epsilon = closure->grasp.quality.epsilon;
-    shown.volume = closure->grasp.quality.volume;
-    showFinalGrasp(shown);
+    showFinalGrasp(shownGrasp(closure->grasp));
   }
   // The plan's own final grasps replace the live ones; the one in the solid hand is not repeated.
   scene_->setFinalGrasps(ghostsOf(

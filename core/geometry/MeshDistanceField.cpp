@@ -225,12 +225,10 @@ bool MeshDistanceField::overBudget(const Grid& grid, std::size_t max_bytes) cons
   // Bricks at 1/6, 1/2 and 5/6 of each axis; the estimate scales their mean to every brick the
   // inner grid does not cover.
   const auto insideInner = [&grid](const Eigen::Vector3i& b) {
-    const Eigen::Vector3d lo = grid.origin + (4 * b).cast<double>() * grid.cell;
-    const Eigen::Vector3d hi =
+    return grid.insideInner(
+        grid.origin + (4 * b).cast<double>() * grid.cell,
         grid.origin +
-        (4 * b.array() + 4).min(grid.dims.array()).matrix().cast<double>() * grid.cell;
-    return (lo.array() >= grid.inner_box.min.array()).all() &&
-           (hi.array() <= grid.inner_box.max.array()).all();
+            (4 * b.array() + 4).min(grid.dims.array()).matrix().cast<double>() * grid.cell);
   };
   std::size_t outside = 0;
   for (int z = 0; z < grid.bricks.z(); ++z)
@@ -247,7 +245,7 @@ bool MeshDistanceField::overBudget(const Grid& grid, std::size_t max_bytes) cons
     if (insideInner(b) || std::find(seen.begin(), seen.end(), brick) != seen.end()) continue;
     seen.push_back(brick);
     ensure(grid, brick);
-    candidates += grid.offsets[65 * brick + 64];
+    candidates += grid.brickSize(brick);
     ++sampled;
   }
   if (sampled == 0) return false;
@@ -289,7 +287,7 @@ bool MeshDistanceField::complete() const {
 std::size_t MeshDistanceField::candidateCount(const Grid& grid) const {
   std::size_t total = 0;
   for (std::size_t b = 0; b < grid.brickCount(); ++b)
-    if (grid.lists[b].load(std::memory_order_acquire)) total += grid.offsets[65 * b + 64];
+    if (grid.lists[b].load(std::memory_order_acquire)) total += grid.brickSize(b);
   return total;
 }
 
@@ -680,10 +678,6 @@ const MeshDistanceField::Candidate* MeshDistanceField::buildBrick(const Grid& gr
                           static_cast<int>(brick / (bx * by)));
   const Eigen::Vector3i last = (first.array() + 4).min(grid.dims.array());
   const double half_side = 0.5 * grid.cell;
-  const auto insideInner = [&grid](const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
-    return grid.has_inner && (lo.array() >= grid.inner_box.min.array()).all() &&
-           (hi.array() <= grid.inner_box.max.array()).all();
-  };
 
   // Cells are filled by blocks of 2x2x2: the block's own candidate list (computed like a cell's)
   // holds every triangle that can be closest anywhere in it, so its cells need not search the
@@ -701,7 +695,7 @@ const MeshDistanceField::Candidate* MeshDistanceField::buildBrick(const Grid& gr
     const Eigen::Vector3i block_last = (block_first.array() + 2).min(last.array());
     const Eigen::Vector3d lo = grid.origin + block_first.cast<double>() * grid.cell;
     const Eigen::Vector3d hi = grid.origin + block_last.cast<double>() * grid.cell;
-    if (insideInner(lo, hi)) continue;
+    if (grid.insideInner(lo, hi)) continue;
     // The block is taken as a cube around its centre, which also covers a clipped block.
     gather(0.5 * (lo + hi), 2 * half_side, nullptr, false, seed, block_near);
     for (int z = block_first.z(); z < block_last.z(); ++z)
@@ -709,7 +703,7 @@ const MeshDistanceField::Candidate* MeshDistanceField::buildBrick(const Grid& gr
         for (int x = block_first.x(); x < block_last.x(); ++x) {
           const Eigen::Vector3d c = grid.centreOf({x, y, z});
           // Cells the inner grid answers entirely stay empty.
-          if (insideInner(c.array() - half_side, c.array() + half_side)) continue;
+          if (grid.insideInner(c.array() - half_side, c.array() + half_side)) continue;
           gather(c, half_side, &block_near, grid.refine, seed, near);
           std::sort(near.begin(), near.end(), [](const Near& l, const Near& r) {
             return l.distance < r.distance || (l.distance == r.distance && l.triangle < r.triangle);
@@ -874,11 +868,9 @@ ClosestPointResult MeshDistanceField::closest(const Eigen::Vector3d& p_O) const 
 }
 
 std::size_t MeshDistanceField::memoryBytes() const {
-  const auto grid = [](const Grid& g) {
+  const auto grid = [this](const Grid& g) {
     const std::size_t n = g.brickCount();
-    std::size_t candidates = 0;
-    for (std::size_t b = 0; b < n; ++b)
-      if (g.lists[b].load(std::memory_order_acquire)) candidates += g.offsets[65 * b + 64];
+    const std::size_t candidates = candidateCount(g);
     return g.offsets.capacity() * sizeof(std::uint32_t) +
            g.centre_distance.capacity() * sizeof(std::uint16_t) +
            g.planes.capacity() * sizeof(CellPlane) + candidates * sizeof(Candidate) +

@@ -230,6 +230,13 @@ class MeshDistanceField {
     }
     // The cell holding p, as closest() assigns cells; false outside.
     bool locate(const Eigen::Vector3d& p, Eigen::Vector3i& i, std::size_t& at) const;
+    // Whether the inner grid answers every point of the box [lo, hi], so its cells stay empty.
+    bool insideInner(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) const {
+      return has_inner && (lo.array() >= inner_box.min.array()).all() &&
+             (hi.array() <= inner_box.max.array()).all();
+    }
+    // Candidates of a filled brick (0 for one not filled).
+    std::uint32_t brickSize(std::size_t brick) const { return offsets[65 * brick + 64]; }
     std::uint32_t listBegin(std::size_t at) const { return offsets[at + (at >> 6)]; }
     std::uint32_t listEnd(std::size_t at) const { return offsets[at + (at >> 6) + 1]; }
     Aabb bounds() const;

@@ -48,7 +48,7 @@ void MeshDistanceField::writeGrid(const Grid& g, ByteWriter& out) {
     filled[b] = 1;
     std::copy_n(g.offsets.begin() + static_cast<std::ptrdiff_t>(65 * b), 65,
                 offsets.begin() + static_cast<std::ptrdiff_t>(65 * b));
-    candidates.insert(candidates.end(), list, list + g.offsets[65 * b + 64]);
+    candidates.insert(candidates.end(), list, list + g.brickSize(b));
     std::copy_n(g.centre_distance.begin() + static_cast<std::ptrdiff_t>(64 * b), 64,
                 centre.begin() + static_cast<std::ptrdiff_t>(64 * b));
     if (!planes.empty())
@@ -122,7 +122,7 @@ MeshDistanceField::Grid MeshDistanceField::readGrid(ByteReader& in, std::size_t 
   g.from_image = std::move(candidates);
   std::size_t next = 0;
   for (std::size_t b = 0; b < n; ++b) {
-    const std::uint32_t size = g.offsets[65 * b + 64];
+    const std::uint32_t size = g.brickSize(b);
     const Candidate* list = !filled[b]  ? nullptr
                             : size == 0 ? &kNoCandidates
                                         : g.from_image.data() + next;

@@ -33,7 +33,7 @@ std::set<std::string> withHandFileOptions(std::set<std::string> accepted) {
 }
 
 HandModel loadHandArg(const CommandLine& args, const io::ResourceLocator& resources) {
-  io::UrdfLoadOptions urdf;
+  io::HandFileOptions urdf;
   if (const auto paths = args.get("package-path")) {
     std::stringstream list(*paths);
     for (std::string folder; std::getline(list, folder, ':');)

@@ -1,6 +1,9 @@
 #include "core/geometry/PrimitiveMeshes.h"
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include "core/Errors.h"
 
@@ -74,6 +77,43 @@ TriangleMesh spherePrimitive(double radius, int segments) {
     m.triangles.emplace_back(0, at(1, s), at(1, s + 1));
     m.triangles.emplace_back(south, at(rings - 1, s + 1), at(rings - 1, s));
     for (int r = 1; r + 1 < rings; ++r) {
+      m.triangles.emplace_back(at(r, s), at(r + 1, s), at(r + 1, s + 1));
+      m.triangles.emplace_back(at(r, s), at(r + 1, s + 1), at(r, s + 1));
+    }
+  }
+  return m;
+}
+
+TriangleMesh capsulePrimitive(double radius, double length, int segments) {
+  requirePositive(radius, "a capsule radius");
+  requirePositive(length, "a capsule length");
+  if (segments < 4) throw InvalidArgument("primitive shape: a capsule needs 4 or more segments");
+  // Rings from the north cap down to the south one, each cap's equator ring included once.
+  const int quarter = std::max(1, segments / 4);
+  std::vector<std::pair<double, double>> rings;  // (z, ring radius)
+  for (int r = 1; r <= quarter; ++r) {
+    const double theta = 0.5 * M_PI * r / quarter;
+    rings.emplace_back(0.5 * length + radius * std::cos(theta), radius * std::sin(theta));
+  }
+  for (int r = 0; r < quarter; ++r) {
+    const double theta = 0.5 * M_PI * r / quarter;
+    rings.emplace_back(-0.5 * length - radius * std::sin(theta), radius * std::cos(theta));
+  }
+  TriangleMesh m;
+  m.vertices.emplace_back(0, 0, 0.5 * length + radius);
+  for (const auto& [z, rho] : rings)
+    for (int s = 0; s < segments; ++s) {
+      const double phi = 2.0 * M_PI * s / segments;
+      m.vertices.emplace_back(rho * std::cos(phi), rho * std::sin(phi), z);
+    }
+  m.vertices.emplace_back(0, 0, -0.5 * length - radius);
+  const int count = static_cast<int>(rings.size());
+  const int south = static_cast<int>(m.vertices.size()) - 1;
+  const auto at = [&](int r, int s) { return 1 + r * segments + (s % segments); };
+  for (int s = 0; s < segments; ++s) {
+    m.triangles.emplace_back(0, at(0, s), at(0, s + 1));
+    m.triangles.emplace_back(south, at(count - 1, s + 1), at(count - 1, s));
+    for (int r = 0; r + 1 < count; ++r) {
       m.triangles.emplace_back(at(r, s), at(r + 1, s), at(r + 1, s + 1));
       m.triangles.emplace_back(at(r, s), at(r + 1, s + 1), at(r, s + 1));
     }

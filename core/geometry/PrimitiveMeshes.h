@@ -12,5 +12,7 @@ namespace evograsp {
 TriangleMesh boxPrimitive(const Eigen::Vector3d& size);
 TriangleMesh cylinderPrimitive(double radius, double length, int segments = 24);
 TriangleMesh spherePrimitive(double radius, int segments = 24);
+// A cylinder of `length` along z capped by hemispheres of its radius (MJCF's capsule).
+TriangleMesh capsulePrimitive(double radius, double length, int segments = 24);
 
 }  // namespace evograsp

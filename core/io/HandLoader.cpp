@@ -13,6 +13,7 @@
 #include "core/io/DofExpression.h"
 #include "core/io/EigenGraspLoader.h"
 #include "core/io/FileNameFallback.h"
+#include "core/io/MjcfLoader.h"
 #include "core/io/UrdfLoader.h"
 #include "core/io/VirtualContactLoader.h"
 #include "core/io/XmlDocument.h"
@@ -274,10 +275,12 @@ class HandReader {
 }  // namespace
 
 HandModel loadHand(const std::filesystem::path& file, const FrictionTable& friction,
-                   const UrdfLoadOptions& urdf) {
+                   const HandFileOptions& options) {
   std::string extension = file.extension().string();
   for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (extension == ".urdf") return loadUrdfHand(file, urdf, friction);
+  if (extension == ".urdf") return loadUrdfHand(file, options, friction);
+  if (extension == ".mjcf" || (extension == ".xml" && isMjcfFile(file)))
+    return loadMjcfHand(file, options, friction);
   return HandReader(file, friction).read();
 }
 

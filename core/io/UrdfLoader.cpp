@@ -9,7 +9,6 @@
 #include <fstream>
 #include <map>
 #include <mutex>
-#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "core/Errors.h"
@@ -86,64 +85,6 @@ urdf::ModelInterfaceSharedPtr parseUrdf(const std::filesystem::path& file) {
   return model;
 }
 
-struct Sidecar {
-  std::string hand_root;
-  std::optional<Eigen::Vector3d> approach_direction, approach_reference;
-  std::map<std::string, double> closing;
-  std::string material;
-};
-
-Eigen::Vector3d vector3(const nlohmann::json& j, const std::string& file, const char* key) {
-  if (!j.is_array() || j.size() != 3)
-    throw LoadError(file, key, "expected an array of three numbers");
-  Eigen::Vector3d v;
-  for (int k = 0; k < 3; ++k) {
-    if (!j[static_cast<std::size_t>(k)].is_number())
-      throw LoadError(file, key, "expected an array of three numbers");
-    v[k] = j[static_cast<std::size_t>(k)].get<double>();
-  }
-  if (!v.allFinite()) throw LoadError(file, key, "must be finite");
-  return v;
-}
-
-Sidecar readSidecar(const std::filesystem::path& urdf) {
-  Sidecar s;
-  std::filesystem::path file = urdf;
-  file.replace_extension(".evograsp.json");
-  if (!std::filesystem::exists(file)) return s;
-  const std::string name = file.string();
-  nlohmann::json j;
-  try {
-    std::ifstream in(file);
-    j = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw LoadError(name, "", std::string("not valid JSON: ") + e.what());
-  }
-  if (!j.is_object()) throw LoadError(name, "", "expected a JSON object");
-  for (const auto& [key, value] : j.items()) {
-    if (key == "hand_root" && value.is_string()) {
-      s.hand_root = value.get<std::string>();
-    } else if (key == "approach_direction") {
-      s.approach_direction = vector3(value, name, "approach_direction");
-    } else if (key == "approach_reference_mm") {
-      s.approach_reference = vector3(value, name, "approach_reference_mm");
-    } else if (key == "material" && value.is_string()) {
-      s.material = value.get<std::string>();
-    } else if (key == "closing" && value.is_object()) {
-      for (const auto& [joint, sign] : value.items()) {
-        if (!sign.is_number() || (sign.get<double>() != 1 && sign.get<double>() != -1))
-          throw LoadError(name, "closing." + joint, "expected +1 or -1");
-        s.closing[joint] = sign.get<double>();
-      }
-    } else {
-      throw LoadError(name, key,
-                      "unknown or mistyped key (expected hand_root, approach_direction, "
-                      "approach_reference_mm, closing or material)");
-    }
-  }
-  return s;
-}
-
 // A rotation taking z to the unit vector `axis`.
 Eigen::Matrix3d zTo(const Eigen::Vector3d& axis) {
   return Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis).toRotationMatrix();
@@ -151,18 +92,15 @@ Eigen::Matrix3d zTo(const Eigen::Vector3d& axis) {
 
 class UrdfReader {
  public:
-  UrdfReader(const std::filesystem::path& file, const UrdfLoadOptions& options,
+  UrdfReader(const std::filesystem::path& file, const HandFileOptions& options,
              const FrictionTable& friction)
-      : file_(file), options_(options), friction_(friction), sidecar_(readSidecar(file)) {
+      : file_(file), options_(options), friction_(friction), sidecar_(readHandSidecar(file)) {
     package_paths_ = options.package_paths;
     if (const char* ros = std::getenv("ROS_PACKAGE_PATH")) {
       std::stringstream list(ros);
       for (std::string folder; std::getline(list, folder, ':');)
         if (!folder.empty()) package_paths_.emplace_back(folder);
     }
-    material_.name = sidecar_.material.empty() ? Material{}.name : sidecar_.material;
-    if (!friction_.knows(material_.name))
-      throw LoadError(file_.string(), "material", "unknown material '" + material_.name + "'");
   }
 
   HandModel read() {
@@ -184,11 +122,12 @@ class UrdfReader {
     Link& palm = hand_.links.back();
     palm.name = "palm";
     palm.body = root->name;
+    names_.links.push_back(root->name);
     addRigid(*root, Eigen::Isometry3d::Identity(), 0);
     if (hand_.links[0].mesh.empty())
       throw LoadError(file_.string(), "link '" + root->name + "'",
                       "the hand's root link and the links fixed to it have no geometry");
-    finish();
+    finishRobotHand(hand_, names_, sidecar_, options_, friction_);
     return std::move(hand_);
   }
 
@@ -252,9 +191,9 @@ class UrdfReader {
     link.chain = chain;
     link.index = static_cast<int>(c.links.size());
     link.last_joint = hand_.jointCount() - 1;
-    link.material = material_;
     if (child.inertial && child.inertial->mass > 0) link.mass_g = child.inertial->mass * 1000.0;
     hand_.links.push_back(link);
+    names_.links.push_back(child.name);
     const int index = hand_.linkCount() - 1;
     c.links.push_back(index);
     // The link's frame is the URDF child frame turned by R_axis, so its geometry turns back.
@@ -318,62 +257,10 @@ class UrdfReader {
     // Informational only (nothing plans with it): URDF's N·m or N as given.
     dof.max_effort = source.limits ? source.limits->effort : 0.0;
     hand_.dofs.push_back(dof);
-    dof_names_.push_back(source.name);
+    names_.dof_joints.push_back(source.name);
     const int index = hand_.dofCount() - 1;
     dof_of_joint_[source.name] = index;
     return index;
-  }
-
-  void finish() {
-    intersectJointLimits(hand_);
-    for (std::size_t i = 0; i < hand_.dofs.size(); ++i) {
-      Dof& dof = hand_.dofs[i];
-      if (!(dof.min <= dof.max))
-        throw LoadError(file_.string(), "joint '" + dof_names_[i] + "'",
-                        "the joints coupled to it leave no common range");
-      dof.default_value = std::min(std::max(0.0, dof.min), dof.max);
-    }
-    if (hand_.dofs.empty())
-      throw LoadError(file_.string(), "robot", "no movable joint leaves the hand's root link");
-    dropLinksWithoutGeometry();
-    for (Link& link : hand_.links) {
-      checkMeshExtent(link.mesh, file_.string());
-      link.cog = surfaceCentroid(link.mesh);
-    }
-    hand_.links[0].material = material_;
-    const Eigen::Vector3d direction = options_.approach_direction   ? *options_.approach_direction
-                                      : sidecar_.approach_direction ? *sidecar_.approach_direction
-                                                                    : Eigen::Vector3d::UnitZ();
-    if (direction.norm() < 1e-9)
-      throw LoadError(file_.string(), "approach_direction", "must be a non-zero vector");
-    hand_.X_HA = approachFrame(sidecar_.approach_reference.value_or(Eigen::Vector3d::Zero()),
-                               direction.normalized());
-    hand_.eigengrasps = EigenGraspBasis::identity(hand_.dofMin(), hand_.dofMax());
-  }
-
-  // A finger link with nothing to collide or touch (a frame between two joints) only carries
-  // the chain's kinematics, which its joints keep; the later links keep their last joints.
-  void dropLinksWithoutGeometry() {
-    std::vector<int> new_index(hand_.links.size(), -1);
-    std::vector<Link> kept;
-    for (std::size_t l = 0; l < hand_.links.size(); ++l) {
-      if (l > 0 && hand_.links[l].mesh.empty()) continue;
-      new_index[l] = static_cast<int>(kept.size());
-      kept.push_back(std::move(hand_.links[l]));
-    }
-    hand_.links = std::move(kept);
-    for (Chain& chain : hand_.chains) {
-      std::vector<int> links;
-      for (const int l : chain.links)
-        if (new_index[static_cast<std::size_t>(l)] >= 0) {
-          const int index = new_index[static_cast<std::size_t>(l)];
-          Link& link = hand_.links[static_cast<std::size_t>(index)];
-          link.index = static_cast<int>(links.size());
-          link.name = "chain" + std::to_string(link.chain) + "_link" + std::to_string(link.index);
-          links.push_back(index);
-        }
-      chain.links = std::move(links);
-    }
   }
 
   urdf::LinkConstSharedPtr findChild(const urdf::Link& link, const std::string& name) const {
@@ -384,21 +271,20 @@ class UrdfReader {
   }
 
   std::filesystem::path file_;
-  const UrdfLoadOptions& options_;
+  const HandFileOptions& options_;
   const FrictionTable& friction_;
-  Sidecar sidecar_;
+  HandSidecar sidecar_;
   std::vector<std::filesystem::path> package_paths_;
-  Material material_;
   HandModel hand_;
+  RobotFileNames names_;
   std::map<std::string, const urdf::Joint*> joints_by_name_;
   std::map<std::string, int> dof_of_joint_;
-  std::vector<std::string> dof_names_;
   std::vector<int> chain_end_joint_;
 };
 
 }  // namespace
 
-HandModel loadUrdfHand(const std::filesystem::path& file, const UrdfLoadOptions& options,
+HandModel loadUrdfHand(const std::filesystem::path& file, const HandFileOptions& options,
                        const FrictionTable& friction) {
   return UrdfReader(file, options, friction).read();
 }

@@ -1,5 +1,5 @@
-// A URDF hand from the command line: info says where it came from, and the default planner
-// closes the test gripper on the built-in box in force closure.
+// URDF and MJCF hands from the command line: info says where they came from, and the default
+// planner closes the test grippers on the built-in box and on a cube in force closure.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -7,6 +7,7 @@
 
 #include "support/TempDir.h"
 #include "support/TestPaths.h"
+#include "support/TestMjcf.h"
 #include "support/TestUrdf.h"
 
 namespace evograsp {
@@ -39,6 +40,62 @@ TEST(CliUrdfHand, PlansTheGripperOnABoxToForceClosure) {
     EXPECT_GE(grasp["contacts"].size(), 4u);  // both fingers' faces on the box
   }
   EXPECT_GE(force_closure, 1) << plan.err;
+}
+
+// A 50 mm cube as a bare mesh, written here.
+const char* const kCubeOff = R"(OFF
+8 6 0
+-25 -25 -25
+25 -25 -25
+25 25 -25
+-25 25 -25
+-25 -25 25
+25 -25 25
+25 25 25
+-25 25 25
+4 0 3 2 1
+4 4 5 6 7
+4 0 1 5 4
+4 2 3 7 6
+4 1 2 6 5
+4 0 4 7 3
+)";
+
+int forceClosureGraspsOnACube(const std::string& name, const std::string& text) {
+  const test::TempDir dir;
+  const auto hand = dir.write(name, text);
+  const auto cube = dir.write("cube.off", kCubeOff);
+  const auto plan = test::runCommand(test::cliPath().string() + " plan --hand " + hand.string() +
+                                     " --object " + cube.string() +
+                                     " --contacts auto --seed 2 --chains 8 --chain-steps 1500"
+                                     " --final-grasps 3");
+  EXPECT_EQ(plan.exit_code, 0) << plan.err;
+  if (plan.exit_code != 0) return 0;
+  int force_closure = 0;
+  const auto result = nlohmann::json::parse(plan.out);
+  for (const auto& grasp : result["final_grasps"])
+    if (grasp["force_closure"].get<bool>()) {
+      ++force_closure;
+      EXPECT_GT(grasp["epsilon"].get<double>(), 0.0);
+    }
+  EXPECT_GE(force_closure, 1) << name << ": " << plan.err;
+  return force_closure;
+}
+
+TEST(CliRobotFileHands, UrdfAndMjcfGrippersPlanToForceClosureOnACube) {
+  EXPECT_GE(forceClosureGraspsOnACube("gripper.urdf", test::kParallelGripperUrdf), 1);
+  EXPECT_GE(forceClosureGraspsOnACube("gripper.xml", test::kParallelGripperMjcf), 1);
+}
+
+TEST(CliRobotFileHands, InfoReportsAnMjcfHand) {
+  const test::TempDir dir;
+  const auto hand = dir.write("gripper.xml", test::kParallelGripperMjcf);
+  const auto info = test::runCommand(test::cliPath().string() + " info --hand " + hand.string());
+  ASSERT_EQ(info.exit_code, 0) << info.err;
+  const auto summary = nlohmann::json::parse(info.out)["hand"];
+  EXPECT_EQ(summary["source_format"], "mjcf");
+  EXPECT_EQ(summary["contact_mode"], "live");
+  EXPECT_EQ(summary["dof_count"], 1);
 }
 
 TEST(CliUrdfHand, BadApproachDirectionIsAUsageError) {

@@ -129,7 +129,7 @@ TEST_F(Urdf, FixedLinksMergeAndPackagePathsResolve) {
   <joint name="tip_mount" type="fixed"><parent link="left_finger"/><child link="tip"/><origin xyz="0 0 0.09"/></joint>
 </robot>)");
   const fs::path file = write(urdf);
-  io::UrdfLoadOptions options;
+  io::HandFileOptions options;
   options.package_paths = {dir.path() / "pkgs"};
   const HandModel hand = io::loadHand(file, {}, options);
   ASSERT_EQ(hand.linkCount(), 3);  // the tip is part of the left finger

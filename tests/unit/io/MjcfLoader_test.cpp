@@ -1,0 +1,189 @@
+// MJCF hands through MuJoCo's compiler: the parallel gripper loads in millimetres with its
+// equality coupled; a finger with tilted axes, a hinge reference, two joints in one body and a
+// tendon coupling poses its links exactly where MuJoCo's own forward kinematics puts them; bad
+// files get errors naming the file and the element.
+#include "core/io/MjcfLoader.h"
+
+#include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
+
+#include <fstream>
+#include <memory>
+#include <random>
+
+#include "core/Errors.h"
+#include "core/io/HandLoader.h"
+#include "core/kinematics/HandState.h"
+#include "support/TempDir.h"
+#include "support/TestMjcf.h"
+
+namespace evograsp {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return at == std::string::npos ? text : text.replace(at, from.size(), to);
+}
+
+class Mjcf : public ::testing::Test {
+ protected:
+  fs::path write(const std::string& text, const std::string& name = "gripper.xml") const {
+    return dir.write(name, text);
+  }
+  std::string errorOf(const std::string& text) const {
+    try {
+      io::loadHand(write(text));
+    } catch (const LoadError& e) {
+      return e.what();
+    }
+    return "";
+  }
+  test::TempDir dir;
+};
+
+TEST_F(Mjcf, AParallelGripperLoadsInMillimetresWithItsEqualityCoupled) {
+  const HandModel hand = io::loadHand(write(test::kParallelGripperMjcf));
+  EXPECT_EQ(hand.source_format, "mjcf");
+  EXPECT_EQ(hand.name, "test_gripper");
+  ASSERT_EQ(hand.dofCount(), 1);
+  ASSERT_EQ(hand.jointCount(), 2);
+  ASSERT_EQ(hand.linkCount(), 3);
+  EXPECT_EQ(hand.dofs[0].joints, (std::vector<int>{0, 1}));
+  EXPECT_DOUBLE_EQ(hand.dofs[0].min, 0.0);
+  EXPECT_DOUBLE_EQ(hand.dofs[0].max, 50.0);
+  EXPECT_TRUE(boundingBox(hand.links[0].mesh).size().isApprox(Eigen::Vector3d(160, 30, 20)));
+  HandState state(hand);
+  setDofValues(hand, Eigen::VectorXd::Constant(1, 20.0), state);
+  // Each finger has slid 20 mm toward the middle: 130 − 40 = 90 mm apart.
+  const auto centre = [&](int link) {
+    return (state.X_HL[static_cast<std::size_t>(link)] *
+            boundingBox(hand.links[static_cast<std::size_t>(link)].mesh).center())
+        .eval();
+  };
+  EXPECT_TRUE(centre(1).isApprox(Eigen::Vector3d(-45, 0, 50), 1e-12));
+  EXPECT_TRUE(centre(2).isApprox(Eigen::Vector3d(45, 0, 50), 1e-12));
+}
+
+// The finger: j1 (hinge, tilted, ref 0.2) and j2 (slide) in one body, j3 a hinge coupled to j1
+// by q3 = 0.1 + 0.5 (q1 - 0.2), j4 held to j3 by a tendon 2 q3 + q4 = const.
+const char* const kFinger = R"(<mujoco model="finger">
+  <compiler angle="radian" autolimits="true"/>
+  <worldbody>
+    <body name="arm_base" pos="0.3 -0.1 0.2" quat="0.9 0.1 0.3 0.2">
+      <body name="palm" pos="0.01 0.02 0.03" euler="0.2 0.1 -0.3">
+        <geom name="palm" type="box" size="0.03 0.02 0.01"/>
+        <body name="a" pos="0.03 0.01 -0.02" euler="0.3 -0.2 0.5">
+          <joint name="j1" type="hinge" axis="0 1 1" pos="0.005 0 0.002" ref="0.2" range="-1 1.5"/>
+          <joint name="j2" type="slide" axis="1 0.2 0" range="0 0.02"/>
+          <geom type="box" size="0.015 0.004 0.003" pos="0.02 0 0" euler="0 0 0.3"/>
+          <body name="b" pos="0.04 0 0.005" euler="0 0.4 0">
+            <joint name="j3" type="hinge" axis="1 0 0" pos="0 0.003 0" range="-2 2"/>
+            <geom type="box" size="0.005 0.01 0.005" pos="0.01 0.01 0"/>
+            <body name="c" pos="0.02 0.01 0">
+              <joint name="j4" type="hinge" axis="0 0 1" range="-3 3"/>
+              <geom type="capsule" size="0.004 0.01" pos="0.01 0 0" euler="0 1.5707963 0"/>
+            </body>
+          </body>
+        </body>
+      </body>
+    </body>
+  </worldbody>
+  <tendon><fixed name="t"><joint joint="j3" coef="2"/><joint joint="j4" coef="1"/></fixed></tendon>
+  <equality>
+    <joint joint1="j3" joint2="j1" polycoef="0.1 0.5 0 0 0"/>
+    <tendon tendon1="t" polycoef="0.3 0 0 0 0"/>
+  </equality>
+</mujoco>
+)";
+
+TEST_F(Mjcf, LinksArePosedWhereMuJoCosKinematicsPutsThem) {
+  io::HandFileOptions options;
+  options.hand_root = "palm";
+  const fs::path file = write(kFinger, "finger.xml");
+  const HandModel hand = io::loadHand(file, FrictionTable{}, options);
+  ASSERT_EQ(hand.dofCount(), 2);  // j1 and j2; j3 follows j1, j4 follows j3
+  ASSERT_EQ(hand.jointCount(), 4);
+  ASSERT_EQ(hand.linkCount(), 4);
+
+  char error[1000] = "";
+  std::unique_ptr<mjModel, decltype(&mj_deleteModel)> m(
+      mj_loadXML(file.c_str(), nullptr, error, sizeof error), mj_deleteModel);
+  ASSERT_TRUE(m) << error;
+  std::unique_ptr<mjData, decltype(&mj_deleteData)> d(mj_makeData(m.get()), mj_deleteData);
+  const auto bodyPose = [&](const char* name) {
+    const int b = mj_name2id(m.get(), mjOBJ_BODY, name);
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.linear() = Eigen::Quaterniond(d->xquat[4 * b], d->xquat[4 * b + 1], d->xquat[4 * b + 2],
+                                    d->xquat[4 * b + 3])
+                     .toRotationMatrix();
+    X.translation() = 1000 * Eigen::Vector3d(d->xpos[3 * b], d->xpos[3 * b + 1], d->xpos[3 * b + 2]);
+    return X;
+  };
+  const auto geomCentre = [&](const char* body) {
+    const int g = m->body_geomadr[mj_name2id(m.get(), mjOBJ_BODY, body)];
+    return (bodyPose("palm").inverse() *
+            Eigen::Vector3d(1000 * d->geom_xpos[3 * g], 1000 * d->geom_xpos[3 * g + 1],
+                            1000 * d->geom_xpos[3 * g + 2]))
+        .eval();
+  };
+  HandState state(hand);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u1(-0.6, 1.2), u2(0.0, 0.02);
+  const double t0 = 2 * 0.0 + 0.0;  // the tendon's length at qpos0 (every ref is 0 there)
+  for (int i = 0; i < 20; ++i) {
+    const double q1 = u1(rng), q2 = u2(rng);
+    const double q3 = 0.1 + 0.5 * (q1 - 0.2);
+    const double q4 = t0 + 0.3 - 2 * q3;
+    d->qpos[m->jnt_qposadr[0]] = q1;
+    d->qpos[m->jnt_qposadr[1]] = q2;
+    d->qpos[m->jnt_qposadr[2]] = q3;
+    d->qpos[m->jnt_qposadr[3]] = q4;
+    mj_kinematics(m.get(), d.get());
+    setDofValues(hand, Eigen::Vector2d(q1, 1000 * q2), state);
+    for (int link = 1; link < 4; ++link) {
+      const char* body = hand.links[static_cast<std::size_t>(link)].body.c_str();
+      const Eigen::Vector3d ours =
+          state.X_HL[static_cast<std::size_t>(link)] *
+          boundingBox(hand.links[static_cast<std::size_t>(link)].mesh).center();
+      EXPECT_LT((ours - geomCentre(body)).norm(), 1e-6)
+          << body << " at sample " << i << ": " << ours.transpose() << " vs "
+          << geomCentre(body).transpose();
+    }
+  }
+}
+
+TEST_F(Mjcf, BadFilesNameTheFileAndTheElement) {
+  const std::string g = test::kParallelGripperMjcf;
+  struct Case {
+    std::string what, text, expected;
+  } cases[] = {
+      {"missing mesh",
+       replaced(replaced(g, "<worldbody>", "<asset><mesh name=\"m\" file=\"nowhere.stl\"/></asset><worldbody>"),
+                "<geom type=\"box\" size=\"0.08 0.015 0.01\"/>", "<geom type=\"mesh\" mesh=\"m\"/>"),
+       "nowhere.stl"},
+      {"NaN range", replaced(g, "range=\"0 0.05\"", "range=\"0 nan\""), "left"},
+      {"ball joint",
+       replaced(replaced(g, "type=\"slide\" axis=\"1 0 0\"", "type=\"ball\""),
+                "<joint joint1=\"right\" joint2=\"left\" polycoef=\"0 1 0 0 0\"/>", ""),
+       "joint 'left'"},
+      {"free joint", replaced(g, "<body name=\"base\">", "<body name=\"base\"><freejoint name=\"f\"/>"),
+       "body 'base'"},
+      {"slide without range", replaced(g, "range=\"0 0.05\"", ""), "joint 'left'"},
+      {"two top-level bodies",
+       replaced(g, "</worldbody>", "<body name=\"other\"><geom size=\"0.01\"/></body></worldbody>"),
+       "base, other"},
+      {"coupled to nothing", replaced(g, "joint2=\"left\"", "joint2=\"thumb\""), "thumb"},
+      {"not XML", "<mujoco model=", "malformed XML"},
+  };
+  for (const Case& c : cases) {
+    const std::string error = errorOf(c.text);
+    EXPECT_NE(error.find("gripper.xml"), std::string::npos) << c.what << ": " << error;
+    EXPECT_NE(error.find(c.expected), std::string::npos) << c.what << ": " << error;
+  }
+}
+
+}  // namespace
+}  // namespace evograsp

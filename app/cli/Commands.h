@@ -14,5 +14,6 @@ nlohmann::json runPlan(const CommandLine& args);
 nlohmann::json runQuality(const CommandLine& args);
 nlohmann::json runRender(const CommandLine& args);
 nlohmann::json runCompare(const CommandLine& args);
+nlohmann::json runExportHand(const CommandLine& args);
 
 }  // namespace evograsp::cli

@@ -35,8 +35,8 @@ const char* kUsage =
     "                                           absent: preset if the hand has them, else live\n"
     "  --hand FILE.urdf [--package-path DIR[:DIR]] [--hand-root LINK] [--approach-direction "
     "\"x y z\"]\n"
-    "                                           a URDF hand (any command taking --hand but "
-    "compare)\n"
+    "                                           a URDF or MJCF hand (any command taking --hand "
+    "but compare)\n"
     "  info --hand H --contacts auto --write-contacts FILE   save the generated contacts\n"
     "                                           (GraspIt!'s virtual-contact format)\n"
     "  plan --hand H --object O [--planner evo|ga|sa|random] [--population N] [--generations G]\n"
@@ -61,7 +61,9 @@ const char* kUsage =
     "compare-out]\n"
     "          [--plot-size 1000x700] [--scale S] [any plan option but --planner and --seed]\n"
     "                                           every planner x pair x seed: summary.csv/json,\n"
-    "                                           runs.jsonl and mean-curve plots\n";
+    "                                           runs.jsonl and mean-curve plots\n"
+    "  export-hand --hand H --format urdf|mjcf|graspit --out DIR\n"
+    "                                           write the hand as a new folder in that format\n";
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -69,7 +71,8 @@ int main(int argc, char** argv) {
   using Runner = nlohmann::json (*)(const CommandLine&);
   const std::map<std::string, Runner> commands = {{"info", &runInfo},     {"energy", &runEnergy},
                                                   {"plan", &runPlan},     {"quality", &runQuality},
-                                                  {"render", &runRender}, {"compare", &runCompare}};
+                                                  {"render", &runRender}, {"compare", &runCompare},
+                                                  {"export-hand", &runExportHand}};
   try {
     const CommandLine args(argc, argv);
     if (args.command().empty() || args.command() == "help" || args.flag("help")) {

@@ -1,6 +1,7 @@
 #include "core/io/HandSidecar.h"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -48,8 +49,8 @@ void readEntry(HandSidecar& s, const std::string& key, const nlohmann::json& val
       s.link_materials[link] = text(material, name, key + "." + link);
   } else if (key == "closing" && value.is_object()) {
     for (const auto& [joint, sign] : value.items()) {
-      if (!sign.is_number() || (sign.get<double>() != 1 && sign.get<double>() != -1))
-        throw LoadError(name, "closing." + joint, "expected +1 or -1");
+      if (!sign.is_number() || !std::isfinite(sign.get<double>()))
+        throw LoadError(name, "closing." + joint, "expected a number (+1 or -1: its side)");
       s.closing[joint] = sign.get<double>();
     }
   } else if (key == "dof_order" && value.is_array()) {

@@ -27,7 +27,8 @@ struct HandFileOptions {
 //   "hand_root"              the palm's link or body name
 //   "approach_direction"     [x, y, z] in the palm frame
 //   "approach_reference_mm"  [x, y, z]
-//   "closing"                {"joint": +1 or -1}: the side of its range a DOF closes toward
+//   "closing"                {"joint": v}: the DOF's closing velocity, its sign the side of the
+//                            range it closes toward (default +1); 0: autoGrasp leaves it
 //   "material"               the material of every link without an entry in "link_materials"
 //   "link_materials"         {"link or body": "material"}
 //   "dof_order"              ["joint", ...]: the DOFs' order, by the joint that drives each

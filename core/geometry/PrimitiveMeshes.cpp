@@ -16,6 +16,32 @@ void requirePositive(double x, const char* what) {
     throw InvalidArgument(std::string("primitive shape: ") + what + " must be positive and finite");
 }
 
+// A closed surface of revolution about z: a pole at `north`, rings (z, radius) going south, a
+// pole at `south`, `segments` vertices per ring.
+TriangleMesh latheMesh(double north, const std::vector<std::pair<double, double>>& rings,
+                       double south_z, int segments) {
+  TriangleMesh m;
+  m.vertices.emplace_back(0, 0, north);
+  for (const auto& [z, rho] : rings)
+    for (int s = 0; s < segments; ++s) {
+      const double phi = 2.0 * M_PI * s / segments;
+      m.vertices.emplace_back(rho * std::cos(phi), rho * std::sin(phi), z);
+    }
+  m.vertices.emplace_back(0, 0, south_z);
+  const int count = static_cast<int>(rings.size());
+  const int south = static_cast<int>(m.vertices.size()) - 1;
+  const auto at = [&](int r, int s) { return 1 + r * segments + (s % segments); };
+  for (int s = 0; s < segments; ++s) {
+    m.triangles.emplace_back(0, at(0, s), at(0, s + 1));
+    m.triangles.emplace_back(south, at(count - 1, s + 1), at(count - 1, s));
+    for (int r = 0; r + 1 < count; ++r) {
+      m.triangles.emplace_back(at(r, s), at(r + 1, s), at(r + 1, s + 1));
+      m.triangles.emplace_back(at(r, s), at(r + 1, s + 1), at(r, s + 1));
+    }
+  }
+  return m;
+}
+
 }  // namespace
 
 TriangleMesh boxPrimitive(const Eigen::Vector3d& size) {
@@ -62,26 +88,12 @@ TriangleMesh spherePrimitive(double radius, int segments) {
   requirePositive(radius, "a sphere radius");
   if (segments < 4) throw InvalidArgument("primitive shape: a sphere needs 4 or more segments");
   const int rings = segments / 2;
-  TriangleMesh m;
-  m.vertices.emplace_back(0, 0, radius);
-  for (int r = 1; r < rings; ++r)
-    for (int s = 0; s < segments; ++s) {
-      const double theta = M_PI * r / rings, phi = 2.0 * M_PI * s / segments;
-      m.vertices.emplace_back(radius * std::sin(theta) * std::cos(phi),
-                              radius * std::sin(theta) * std::sin(phi), radius * std::cos(theta));
-    }
-  m.vertices.emplace_back(0, 0, -radius);
-  const int south = static_cast<int>(m.vertices.size()) - 1;
-  const auto at = [&](int r, int s) { return 1 + (r - 1) * segments + (s % segments); };
-  for (int s = 0; s < segments; ++s) {
-    m.triangles.emplace_back(0, at(1, s), at(1, s + 1));
-    m.triangles.emplace_back(south, at(rings - 1, s + 1), at(rings - 1, s));
-    for (int r = 1; r + 1 < rings; ++r) {
-      m.triangles.emplace_back(at(r, s), at(r + 1, s), at(r + 1, s + 1));
-      m.triangles.emplace_back(at(r, s), at(r + 1, s + 1), at(r, s + 1));
-    }
+  std::vector<std::pair<double, double>> profile;  // (z, ring radius)
+  for (int r = 1; r < rings; ++r) {
+    const double theta = M_PI * r / rings;
+    profile.emplace_back(radius * std::cos(theta), radius * std::sin(theta));
   }
-  return m;
+  return latheMesh(radius, profile, -radius, segments);
 }
 
 TriangleMesh capsulePrimitive(double radius, double length, int segments) {
@@ -90,35 +102,16 @@ TriangleMesh capsulePrimitive(double radius, double length, int segments) {
   if (segments < 4) throw InvalidArgument("primitive shape: a capsule needs 4 or more segments");
   // Rings from the north cap down to the south one, each cap's equator ring included once.
   const int quarter = std::max(1, segments / 4);
-  std::vector<std::pair<double, double>> rings;  // (z, ring radius)
+  std::vector<std::pair<double, double>> profile;
   for (int r = 1; r <= quarter; ++r) {
     const double theta = 0.5 * M_PI * r / quarter;
-    rings.emplace_back(0.5 * length + radius * std::cos(theta), radius * std::sin(theta));
+    profile.emplace_back(0.5 * length + radius * std::cos(theta), radius * std::sin(theta));
   }
   for (int r = 0; r < quarter; ++r) {
     const double theta = 0.5 * M_PI * r / quarter;
-    rings.emplace_back(-0.5 * length - radius * std::sin(theta), radius * std::cos(theta));
+    profile.emplace_back(-0.5 * length - radius * std::sin(theta), radius * std::cos(theta));
   }
-  TriangleMesh m;
-  m.vertices.emplace_back(0, 0, 0.5 * length + radius);
-  for (const auto& [z, rho] : rings)
-    for (int s = 0; s < segments; ++s) {
-      const double phi = 2.0 * M_PI * s / segments;
-      m.vertices.emplace_back(rho * std::cos(phi), rho * std::sin(phi), z);
-    }
-  m.vertices.emplace_back(0, 0, -0.5 * length - radius);
-  const int count = static_cast<int>(rings.size());
-  const int south = static_cast<int>(m.vertices.size()) - 1;
-  const auto at = [&](int r, int s) { return 1 + r * segments + (s % segments); };
-  for (int s = 0; s < segments; ++s) {
-    m.triangles.emplace_back(0, at(0, s), at(0, s + 1));
-    m.triangles.emplace_back(south, at(count - 1, s + 1), at(count - 1, s));
-    for (int r = 0; r + 1 < count; ++r) {
-      m.triangles.emplace_back(at(r, s), at(r + 1, s), at(r + 1, s + 1));
-      m.triangles.emplace_back(at(r, s), at(r + 1, s + 1), at(r, s + 1));
-    }
-  }
-  return m;
+  return latheMesh(0.5 * length + radius, profile, -0.5 * length - radius, segments);
 }
 
 }  // namespace evograsp

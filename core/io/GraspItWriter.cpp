@@ -9,6 +9,7 @@
 #include "core/io/EigenGraspWriter.h"
 #include "core/io/MeshWriter.h"
 #include "core/io/VirtualContactWriter.h"
+#include "core/kinematics/DhChains.h"
 
 namespace evograsp::io {
 
@@ -36,7 +37,9 @@ std::string bodyXml(const Link& link, const std::string& mesh) {
 }
 
 void dofElement(std::ostream& out, const Dof& dof) {
-  const char* type = dof.type == DofType::Breakaway ? "b" : dof.type == DofType::Compliant ? "c" : "r";
+  const char* type = dof.type == DofType::Breakaway   ? "b"
+                     : dof.type == DofType::Compliant ? "c"
+                                                      : "r";
   out << "  <dof type=\"" << type << "\">\n    <defaultVelocity>" << dof.default_velocity
       << "</defaultVelocity>\n    <maxEffort>" << dof.max_effort
       << "</maxEffort>\n    <Kp>1</Kp>\n    <Kd>1</Kd>\n    <draggerScale>20</draggerScale>\n"
@@ -94,19 +97,17 @@ void chainElement(std::ostream& out, const HandModel& hand, const Chain& chain) 
   out << "  </chain>\n";
 }
 
-void requireDh(const HandModel& hand) {
+bool hasDhJoints(const HandModel& hand) {
   for (const Joint& j : hand.joints)
-    if (!j.X_pre.isApprox(Eigen::Isometry3d::Identity(), 0.0))
-      throw Error(hand.source_file + ": hand '" + hand.name +
-                  "' has joint frames ahead of their DH motion (a URDF or MJCF hand), which "
-                  "GraspIt!'s DH joints cannot hold; export it as urdf or mjcf");
+    if (!j.X_pre.isApprox(Eigen::Isometry3d::Identity(), 0.0)) return false;
+  return true;
 }
 
 }  // namespace
 
-fs::path writeGraspItFiles(const HandModel& hand, const fs::path& dir,
+fs::path writeGraspItFiles(const HandModel& source, const fs::path& dir,
                            std::vector<std::string>& warnings) {
-  requireDh(hand);
+  const HandModel hand = hasDhJoints(source) ? source : withDhJoints(source);
   fs::create_directories(dir / "iv");
   for (const Link& link : hand.links) {
     writeTextFile(dir / "iv" / (link.name + ".off"), offText(link.mesh));
@@ -130,7 +131,8 @@ fs::path writeGraspItFiles(const HandModel& hand, const fs::path& dir,
   }
   if (!hand.virtual_contacts.empty()) {
     fs::create_directories(dir / "virtual");
-    writeTextFile(dir / "virtual" / "contacts.xml", virtualContactsXml(hand, hand.virtual_contacts));
+    writeTextFile(dir / "virtual" / "contacts.xml",
+                  virtualContactsXml(hand, hand.virtual_contacts));
     out << "  <virtualContacts>virtual/contacts.xml</virtualContacts>\n";
   }
   for (const auto& [a, b] : hand.disabled_collisions) {

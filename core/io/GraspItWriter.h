@@ -10,8 +10,8 @@ namespace evograsp::io {
 
 // Writes `hand` as a GraspIt! robot into `dir`: NAME.xml, iv/ with one body file and OFF mesh
 // per link, eigen/ and virtual/ files. Returns the robot file's name. GraspIt! joints are pure
-// DH, so a hand whose joints have frames ahead of their DH motion (URDF and MJCF hands) is
-// refused with an Error that says so.
+// DH: a hand whose joints have frames ahead of their DH motion (URDF and MJCF hands) is written
+// with DH chains rebuilt from its joint axes (withDhJoints).
 std::filesystem::path writeGraspItFiles(const HandModel& hand, const std::filesystem::path& dir,
                                         std::vector<std::string>& warnings);
 

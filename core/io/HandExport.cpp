@@ -28,7 +28,8 @@ fs::path stagingFolder(const fs::path& dir) {
         parent / ("." + dir.filename().string() + ".partial-" + std::to_string(seed()));
     std::error_code error;
     if (fs::create_directory(stage, error)) return stage;
-    if (error) throw Error(dir.string() + ": cannot create a folder beside it (" + error.message() + ")");
+    if (error)
+      throw Error(dir.string() + ": cannot create a folder beside it (" + error.message() + ")");
   }
   throw Error(dir.string() + ": cannot create a staging folder beside it");
 }
@@ -47,7 +48,8 @@ fs::path writeRobotFiles(const HandModel& hand, HandFormat format, const fs::pat
   warnings.insert(warnings.end(), model.warnings.begin(), model.warnings.end());
   fs::create_directory(stage / "meshes");
   for (std::size_t f = 0; f < model.frames.size(); ++f)
-    if (!meshFileOf(model, f).empty()) writeBinaryStl(stage / meshFileOf(model, f), model.meshes[f]);
+    if (!meshFileOf(model, f).empty())
+      writeBinaryStl(stage / meshFileOf(model, f), model.meshes[f]);
   if (!model.sidecar.eigengrasps.empty())
     writeTextFile(stage / model.sidecar.eigengrasps, eigenGraspsXml(hand.eigengrasps));
   if (!model.virtual_contacts.empty())
@@ -94,7 +96,8 @@ HandExportResult exportHand(const HandModel& hand, HandFormat format, const fs::
     std::error_code error;
     if (fs::exists(dir)) fs::remove(dir, error);
     fs::rename(stage, dir, error);
-    if (error) throw Error(dir.string() + ": cannot move the export into place (" + error.message() + ")");
+    if (error)
+      throw Error(dir.string() + ": cannot move the export into place (" + error.message() + ")");
     result.file = dir / main;
   } catch (...) {
     std::error_code ignored;

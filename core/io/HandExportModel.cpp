@@ -131,7 +131,8 @@ ExportModel exportModel(const HandModel& hand) {
     const int j = driver[d];
     const double r = hand.joints[static_cast<std::size_t>(j)].ratio;
     const double scale = std::abs(std::abs(r) - 1.0) < 1e-12 ? 1.0 : r;
-    const std::string name = out.joints[static_cast<std::size_t>(export_joint[static_cast<std::size_t>(j)])].name;
+    const std::string name =
+        out.joints[static_cast<std::size_t>(export_joint[static_cast<std::size_t>(j)])].name;
     s.dof_order.push_back(name);
     s.closing[name] = hand.dofs[d].default_velocity * scale;
   }
@@ -148,7 +149,8 @@ ExportModel exportModel(const HandModel& hand) {
   }
   if (!out.virtual_contacts.empty()) s.virtual_contacts = "virtual_contacts.xml";
   bool scaled = false;
-  for (const std::string& w : out.warnings) scaled = scaled || w.find("eigengrasps") != std::string::npos;
+  for (const std::string& w : out.warnings)
+    scaled = scaled || w.find("eigengrasps") != std::string::npos;
   if (hand.eigengrasp_source != "identity" && !scaled) s.eigengrasps = "eigengrasps.xml";
   for (const Link& link : hand.links)
     if (link.material.elastic())

@@ -33,8 +33,8 @@ struct ExportJoint {
 
 struct ExportModel {
   std::string name;
-  std::vector<ExportFrame> frames;  // frames[0] is the palm
-  std::vector<ExportJoint> joints;  // each joint's parent comes before its child
+  std::vector<ExportFrame> frames;   // frames[0] is the palm
+  std::vector<ExportJoint> joints;   // each joint's parent comes before its child
   std::vector<TriangleMesh> meshes;  // per frame, in the frame; empty for frames without links
   HandSidecar sidecar;               // paths relative to the export folder
   std::vector<VirtualContact> virtual_contacts;  // in the exported link frames

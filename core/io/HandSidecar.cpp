@@ -116,8 +116,8 @@ void orderDofs(HandModel& hand, RobotFileNames& names, const HandSidecar& sideca
   const std::string file = sidecar.file.string();
   if (sidecar.dof_order.size() != hand.dofs.size())
     throw LoadError(file, "dof_order",
-                    "names " + std::to_string(sidecar.dof_order.size()) + " joints, but the hand has " +
-                        std::to_string(hand.dofs.size()) + " DOFs");
+                    "names " + std::to_string(sidecar.dof_order.size()) +
+                        " joints, but the hand has " + std::to_string(hand.dofs.size()) + " DOFs");
   std::vector<int> old_of_new;
   for (const std::string& joint : sidecar.dof_order) {
     const auto found = std::find(names.dof_joints.begin(), names.dof_joints.end(), joint);
@@ -207,8 +207,7 @@ void finishRobotHand(HandModel& hand, RobotFileNames& names, const HandSidecar& 
                       "the joints coupled to it leave no common range");
     dof.default_value = std::min(std::max(0.0, dof.min), dof.max);
   }
-  if (hand.dofs.empty())
-    throw LoadError(file, "", "no movable joint leaves the hand's root");
+  if (hand.dofs.empty()) throw LoadError(file, "", "no movable joint leaves the hand's root");
   dropLinksWithoutGeometry(hand, names.links);
   for (Link& link : hand.links) {
     checkMeshExtent(link.mesh, file);
@@ -216,7 +215,7 @@ void finishRobotHand(HandModel& hand, RobotFileNames& names, const HandSidecar& 
   }
   setMaterials(hand, names, sidecar, friction);
   orderDofs(hand, names, sidecar);
-  const Eigen::Vector3d direction = options.approach_direction  ? *options.approach_direction
+  const Eigen::Vector3d direction = options.approach_direction   ? *options.approach_direction
                                     : sidecar.approach_direction ? *sidecar.approach_direction
                                                                  : Eigen::Vector3d::UnitZ();
   if (direction.norm() < 1e-9)

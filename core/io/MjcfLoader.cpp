@@ -50,7 +50,8 @@ ModelPtr compileMjcf(const std::filesystem::path& file, std::vector<std::string>
 
 Eigen::Isometry3d pose(const mjtNum* pos, const mjtNum* quat) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = Eigen::Quaterniond(quat[0], quat[1], quat[2], quat[3]).normalized().toRotationMatrix();
+  X.linear() =
+      Eigen::Quaterniond(quat[0], quat[1], quat[2], quat[3]).normalized().toRotationMatrix();
   X.translation() = Eigen::Vector3d(pos[0], pos[1], pos[2]) * kMetreToMm;
   return X;
 }
@@ -103,7 +104,7 @@ class MjcfReader {
     hand_.links[0].name = "palm";
     hand_.links[0].body = name(mjOBJ_BODY, root);
     hand_.links[0].source_file = file_;
-    hand_.links[0].mass_g = m_.body_mass[root] * 1000.0;
+    if (m_.body_mass[root] > 0) hand_.links[0].mass_g = m_.body_mass[root] * 1000.0;
     names_.links.push_back(name(mjOBJ_BODY, root));
     if (m_.body_jntnum[root] > 0)
       throw LoadError(file_, bodyElement(root),
@@ -245,10 +246,11 @@ class MjcfReader {
     if (!axis.allFinite() || axis.norm() < 1e-9)
       throw LoadError(file_, jointElement(j), "the joint axis must be a non-zero vector");
     Eigen::Isometry3d F = Eigen::Isometry3d::Identity();
-    F.linear() =
-        Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis.normalized()).toRotationMatrix();
+    F.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis.normalized())
+                     .toRotationMatrix();
     F.translation() =
-        Eigen::Vector3d(m_.jnt_pos[3 * j], m_.jnt_pos[3 * j + 1], m_.jnt_pos[3 * j + 2]) * kMetreToMm;
+        Eigen::Vector3d(m_.jnt_pos[3 * j], m_.jnt_pos[3 * j + 1], m_.jnt_pos[3 * j + 2]) *
+        kMetreToMm;
     return F;
   }
 
@@ -257,7 +259,8 @@ class MjcfReader {
     const int type = m_.jnt_type[j];
     if (type != mjJNT_HINGE && type != mjJNT_SLIDE)
       throw LoadError(file_, jointElement(j),
-                      std::string("unsupported joint type (") + (type == mjJNT_FREE ? "free" : "ball") +
+                      std::string("unsupported joint type (") +
+                          (type == mjJNT_FREE ? "free" : "ball") +
                           "): a hand's joints are hinges and slides");
     if (chain < 0) {
       chain = static_cast<int>(hand_.chains.size());
@@ -294,9 +297,9 @@ class MjcfReader {
     if (!std::isfinite(lower) || !std::isfinite(upper))
       throw LoadError(file_, element, "joint range must be finite");
     if (!(lower <= upper))
-      throw LoadError(file_, element,
-                      "range lower " + std::to_string(lower) + " is above upper " +
-                          std::to_string(upper));
+      throw LoadError(
+          file_, element,
+          "range lower " + std::to_string(lower) + " is above upper " + std::to_string(upper));
     Joint joint;
     joint.type = m_.jnt_type[j] == mjJNT_SLIDE ? JointType::Prismatic : JointType::Revolute;
     joint.dof = dofFor(c.driver);
@@ -312,7 +315,8 @@ class MjcfReader {
     const auto known = dof_of_joint_.find(driver);
     if (known != dof_of_joint_.end()) return known->second;
     if (m_.jnt_type[driver] != mjJNT_HINGE && m_.jnt_type[driver] != mjJNT_SLIDE)
-      throw LoadError(file_, jointElement(driver), "is coupled to, but does not move along one axis");
+      throw LoadError(file_, jointElement(driver),
+                      "is coupled to, but does not move along one axis");
     Dof dof;
     const std::string joint_name = name(mjOBJ_JOINT, driver);
     const auto closing = sidecar_.closing.find(joint_name);
@@ -359,17 +363,23 @@ class MjcfReader {
     const Eigen::Vector3d s = Eigen::Vector3d(size[0], size[1], size[2]) * kMetreToMm;
     try {
       switch (m_.geom_type[g]) {
-        case mjGEOM_SPHERE: return spherePrimitive(s[0]);
-        case mjGEOM_CAPSULE: return capsulePrimitive(s[0], 2 * s[1]);
-        case mjGEOM_CYLINDER: return cylinderPrimitive(s[0], 2 * s[1]);
-        case mjGEOM_BOX: return boxPrimitive(2 * s);
+        case mjGEOM_SPHERE:
+          return spherePrimitive(s[0]);
+        case mjGEOM_CAPSULE:
+          return capsulePrimitive(s[0], 2 * s[1]);
+        case mjGEOM_CYLINDER:
+          return cylinderPrimitive(s[0], 2 * s[1]);
+        case mjGEOM_BOX:
+          return boxPrimitive(2 * s);
         case mjGEOM_ELLIPSOID: {
           TriangleMesh m = spherePrimitive(1.0);
           for (auto& v : m.vertices) v = v.cwiseProduct(s);
           return m;
         }
-        case mjGEOM_MESH: return meshOf(m_.geom_dataid[g]);
-        default: break;
+        case mjGEOM_MESH:
+          return meshOf(m_.geom_dataid[g]);
+        default:
+          break;
       }
     } catch (const InvalidArgument& e) {
       throw LoadError(file_, bodyElement(b), "geom '" + name(mjOBJ_GEOM, g) + "': " + e.what());

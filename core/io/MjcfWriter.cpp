@@ -27,8 +27,8 @@ class MjcfText {
          << "\">\n  <compiler angle=\"radian\" autolimits=\"true\"/>\n  <asset>\n";
     for (std::size_t f = 0; f < model_.frames.size(); ++f)
       if (!meshFileOf(model_, f).empty())
-        out_ << "    <mesh name=\"" << model_.frames[f].name << "\" file=\"" << meshFileOf(model_, f)
-             << "\" scale=\"0.001 0.001 0.001\"/>\n";
+        out_ << "    <mesh name=\"" << model_.frames[f].name << "\" file=\""
+             << meshFileOf(model_, f) << "\" scale=\"0.001 0.001 0.001\"/>\n";
     out_ << "  </asset>\n  <worldbody>\n";
     body(0, 2);
     out_ << "  </worldbody>\n";
@@ -99,6 +99,8 @@ class MjcfText {
 
 }  // namespace
 
-std::string mjcfText(const ExportModel& model) { return MjcfText(model).text(); }
+std::string mjcfText(const ExportModel& model) {
+  return MjcfText(model).text();
+}
 
 }  // namespace evograsp::io

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "core/model/HandModel.h"
 #include "core/io/HandSidecar.h"
+#include "core/model/HandModel.h"
 #include "core/model/Material.h"
 
 namespace evograsp::io {
@@ -17,8 +17,8 @@ namespace evograsp::io {
 // continuous and prismatic joints (fixed links merge into the link before them; mimic joints
 // become couplings of the joint they mimic). Collision geometry (meshes through the mesh loader,
 // boxes, cylinders and spheres meshed here) is converted from metres to millimetres. DOFs close
-// toward their upper limits unless the sidecar (HandSidecar.h) says otherwise. Throws LoadError naming the
-// file and the element of the first problem.
+// toward their upper limits unless the sidecar (HandSidecar.h) says otherwise. Throws LoadError
+// naming the file and the element of the first problem.
 HandModel loadUrdfHand(const std::filesystem::path& file, const HandFileOptions& options = {},
                        const FrictionTable& friction = {});
 

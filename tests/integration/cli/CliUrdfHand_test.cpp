@@ -6,8 +6,8 @@
 #include <nlohmann/json.hpp>
 
 #include "support/TempDir.h"
-#include "support/TestPaths.h"
 #include "support/TestMjcf.h"
+#include "support/TestPaths.h"
 #include "support/TestUrdf.h"
 
 namespace evograsp {

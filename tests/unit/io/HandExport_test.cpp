@@ -1,5 +1,5 @@
 // export-hand round trips: every built-in and ../shared hand, and the test grippers, written as
-// URDF and MJCF (and GraspIt! where its DH joints hold the hand) and loaded back have the same
+// URDF, MJCF and GraspIt! (DH chains rebuilt for URDF and MJCF hands) and loaded back have the same
 // DOFs, the same link motion at random postures (each link's frame may differ by a fixed
 // transform, as the formats turn a link's frame onto its joint axis), the same link geometry,
 // and the same energies and legality on the same states. A failed export leaves nothing.
@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
 
 #include "core/Errors.h"
@@ -35,11 +36,12 @@ std::vector<HandCase> handCases(const test::TempDir& dir) {
       {"built-in human", test::resourceDir() / "hands/human/human.xml"},
       {"URDF gripper", dir.write("urdf/gripper.urdf", test::kParallelGripperUrdf)},
       {"MJCF gripper", dir.write("mjcf/gripper.xml", test::kParallelGripperMjcf)},
+      {"MJCF tilted finger", dir.write("mjcf/finger.xml", test::kTiltedFingerMjcf)},
   };
   const fs::path shared = test::sharedModelsDir();
   if (!shared.empty())
-    for (const char* robot : {"Barrett/Barrett.xml", "HumanHand/HumanHand20DOF.xml",
-                              "HumanHand/HumanHand16DOF.xml"})
+    for (const char* robot :
+         {"Barrett/Barrett.xml", "HumanHand/HumanHand20DOF.xml", "HumanHand/HumanHand16DOF.xml"})
       cases.push_back({std::string("shared ") + robot, shared / "robots" / robot});
   return cases;
 }
@@ -109,14 +111,13 @@ void expectSameEnergies(HandModel a, HandModel b, const ObjectModel& object,
   EXPECT_GE(legal, 5) << what;
 }
 
-TEST(HandExport, EveryHandRoundTripsThroughUrdfAndMjcf) {
+TEST(HandExport, EveryHandRoundTripsThroughUrdfMjcfAndGraspIt) {
   const test::TempDir dir;
   const ObjectModel glass = io::loadObject(test::resourceDir() / "objects/glass.xml");
   for (const HandCase& c : handCases(dir)) {
     const HandModel original = io::loadHand(c.file);
-    std::vector<io::HandFormat> formats = {io::HandFormat::Urdf, io::HandFormat::Mjcf};
-    if (original.source_format == "graspit") formats.push_back(io::HandFormat::GraspIt);
-    for (const io::HandFormat format : formats) {
+    for (const io::HandFormat format :
+         {io::HandFormat::Urdf, io::HandFormat::Mjcf, io::HandFormat::GraspIt}) {
       const std::string what = c.label + " as format " + std::to_string(static_cast<int>(format));
       const fs::path out = dir.path() / ("out-" + std::to_string(&c - &c) +
                                          std::to_string(static_cast<int>(format)) +
@@ -134,11 +135,19 @@ TEST(HandExport, EveryHandRoundTripsThroughUrdfAndMjcf) {
 TEST(HandExport, AFailedExportLeavesNothingAndAFullFolderIsRefused) {
   const test::TempDir dir;
   const HandModel mjcf = io::loadHand(dir.write("gripper.xml", test::kParallelGripperMjcf));
-  // GraspIt!'s DH joints cannot hold a joint frame ahead of the motion.
-  EXPECT_THROW(io::exportHand(mjcf, io::HandFormat::GraspIt, dir.path() / "gi"), Error);
-  EXPECT_FALSE(fs::exists(dir.path() / "gi"));
+  // A mesh vertex that is not a number is written as such, and the URDF does not load back.
+  HandModel broken = mjcf;
+  broken.links[1].mesh.vertices[0].x() = std::numeric_limits<double>::quiet_NaN();
+  try {
+    io::exportHand(broken, io::HandFormat::Urdf, dir.path() / "out");
+    ADD_FAILURE() << "a hand that does not load back was exported";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("does not load back"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(dir.path() / "out"));
   std::size_t entries = 0;
-  for (const auto& e : fs::directory_iterator(dir.path())) entries += e.path().filename() != "gripper.xml";
+  for (const auto& e : fs::directory_iterator(dir.path()))
+    entries += e.path().filename() != "gripper.xml";
   EXPECT_EQ(entries, 0u) << "a staging folder was left behind";
   // A folder with something in it is never written into.
   dir.write("full/keep.txt", "mine");

@@ -14,6 +14,7 @@
 #include "core/Errors.h"
 #include "core/io/HandLoader.h"
 #include "core/kinematics/HandState.h"
+#include "support/HandFileTest.h"
 #include "support/TempDir.h"
 #include "support/TestMjcf.h"
 
@@ -22,26 +23,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string replaced(std::string text, const std::string& from, const std::string& to) {
-  const auto at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  return at == std::string::npos ? text : text.replace(at, from.size(), to);
-}
+using test::replaced;
 
-class Mjcf : public ::testing::Test {
+class Mjcf : public test::HandFileTest {
  protected:
-  fs::path write(const std::string& text, const std::string& name = "gripper.xml") const {
-    return dir.write(name, text);
-  }
-  std::string errorOf(const std::string& text) const {
-    try {
-      io::loadHand(write(text));
-    } catch (const LoadError& e) {
-      return e.what();
-    }
-    return "";
-  }
-  test::TempDir dir;
+  Mjcf() : HandFileTest("gripper.xml") {}
 };
 
 TEST_F(Mjcf, AParallelGripperLoadsInMillimetresWithItsEqualityCoupled) {
@@ -67,42 +53,10 @@ TEST_F(Mjcf, AParallelGripperLoadsInMillimetresWithItsEqualityCoupled) {
   EXPECT_TRUE(centre(2).isApprox(Eigen::Vector3d(45, 0, 50), 1e-12));
 }
 
-// The finger: j1 (hinge, tilted, ref 0.2) and j2 (slide) in one body, j3 a hinge coupled to j1
-// by q3 = 0.1 + 0.5 (q1 - 0.2), j4 held to j3 by a tendon 2 q3 + q4 = const.
-const char* const kFinger = R"(<mujoco model="finger">
-  <compiler angle="radian" autolimits="true"/>
-  <worldbody>
-    <body name="arm_base" pos="0.3 -0.1 0.2" quat="0.9 0.1 0.3 0.2">
-      <body name="palm" pos="0.01 0.02 0.03" euler="0.2 0.1 -0.3">
-        <geom name="palm" type="box" size="0.03 0.02 0.01"/>
-        <body name="a" pos="0.03 0.01 -0.02" euler="0.3 -0.2 0.5">
-          <joint name="j1" type="hinge" axis="0 1 1" pos="0.005 0 0.002" ref="0.2" range="-1 1.5"/>
-          <joint name="j2" type="slide" axis="1 0.2 0" range="0 0.02"/>
-          <geom type="box" size="0.015 0.004 0.003" pos="0.02 0 0" euler="0 0 0.3"/>
-          <body name="b" pos="0.04 0 0.005" euler="0 0.4 0">
-            <joint name="j3" type="hinge" axis="1 0 0" pos="0 0.003 0" range="-2 2"/>
-            <geom type="box" size="0.005 0.01 0.005" pos="0.01 0.01 0"/>
-            <body name="c" pos="0.02 0.01 0">
-              <joint name="j4" type="hinge" axis="0 0 1" range="-3 3"/>
-              <geom type="capsule" size="0.004 0.01" pos="0.01 0 0" euler="0 1.5707963 0"/>
-            </body>
-          </body>
-        </body>
-      </body>
-    </body>
-  </worldbody>
-  <tendon><fixed name="t"><joint joint="j3" coef="2"/><joint joint="j4" coef="1"/></fixed></tendon>
-  <equality>
-    <joint joint1="j3" joint2="j1" polycoef="0.1 0.5 0 0 0"/>
-    <tendon tendon1="t" polycoef="0.3 0 0 0 0"/>
-  </equality>
-</mujoco>
-)";
-
 TEST_F(Mjcf, LinksArePosedWhereMuJoCosKinematicsPutsThem) {
   io::HandFileOptions options;
   options.hand_root = "palm";
-  const fs::path file = write(kFinger, "finger.xml");
+  const fs::path file = write(test::kTiltedFingerMjcf, "finger.xml");
   const HandModel hand = io::loadHand(file, FrictionTable{}, options);
   ASSERT_EQ(hand.dofCount(), 2);  // j1 and j2; j3 follows j1, j4 follows j3
   ASSERT_EQ(hand.jointCount(), 4);
@@ -119,14 +73,15 @@ TEST_F(Mjcf, LinksArePosedWhereMuJoCosKinematicsPutsThem) {
     X.linear() = Eigen::Quaterniond(d->xquat[4 * b], d->xquat[4 * b + 1], d->xquat[4 * b + 2],
                                     d->xquat[4 * b + 3])
                      .toRotationMatrix();
-    X.translation() = 1000 * Eigen::Vector3d(d->xpos[3 * b], d->xpos[3 * b + 1], d->xpos[3 * b + 2]);
+    X.translation() =
+        1000 * Eigen::Vector3d(d->xpos[3 * b], d->xpos[3 * b + 1], d->xpos[3 * b + 2]);
     return X;
   };
   const auto geomCentre = [&](const char* body) {
     const int g = m->body_geomadr[mj_name2id(m.get(), mjOBJ_BODY, body)];
-    return (bodyPose("palm").inverse() *
-            Eigen::Vector3d(1000 * d->geom_xpos[3 * g], 1000 * d->geom_xpos[3 * g + 1],
-                            1000 * d->geom_xpos[3 * g + 2]))
+    return (bodyPose("palm").inverse() * Eigen::Vector3d(1000 * d->geom_xpos[3 * g],
+                                                         1000 * d->geom_xpos[3 * g + 1],
+                                                         1000 * d->geom_xpos[3 * g + 2]))
         .eval();
   };
   HandState state(hand);
@@ -161,15 +116,18 @@ TEST_F(Mjcf, BadFilesNameTheFileAndTheElement) {
     std::string what, text, expected;
   } cases[] = {
       {"missing mesh",
-       replaced(replaced(g, "<worldbody>", "<asset><mesh name=\"m\" file=\"nowhere.stl\"/></asset><worldbody>"),
-                "<geom type=\"box\" size=\"0.08 0.015 0.01\"/>", "<geom type=\"mesh\" mesh=\"m\"/>"),
+       replaced(replaced(g, "<worldbody>",
+                         "<asset><mesh name=\"m\" file=\"nowhere.stl\"/></asset><worldbody>"),
+                "<geom type=\"box\" size=\"0.08 0.015 0.01\"/>",
+                "<geom type=\"mesh\" mesh=\"m\"/>"),
        "nowhere.stl"},
       {"NaN range", replaced(g, "range=\"0 0.05\"", "range=\"0 nan\""), "left"},
       {"ball joint",
        replaced(replaced(g, "type=\"slide\" axis=\"1 0 0\"", "type=\"ball\""),
                 "<joint joint1=\"right\" joint2=\"left\" polycoef=\"0 1 0 0 0\"/>", ""),
        "joint 'left'"},
-      {"free joint", replaced(g, "<body name=\"base\">", "<body name=\"base\"><freejoint name=\"f\"/>"),
+      {"free joint",
+       replaced(g, "<body name=\"base\">", "<body name=\"base\"><freejoint name=\"f\"/>"),
        "body 'base'"},
       {"slide without range", replaced(g, "range=\"0 0.05\"", ""), "joint 'left'"},
       {"two top-level bodies",

@@ -11,6 +11,7 @@
 #include "core/Errors.h"
 #include "core/io/HandLoader.h"
 #include "core/kinematics/HandState.h"
+#include "support/HandFileTest.h"
 #include "support/TempDir.h"
 #include "support/TestUrdf.h"
 
@@ -19,33 +20,16 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string replaced(std::string text, const std::string& from, const std::string& to) {
-  const auto at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  return at == std::string::npos ? text : text.replace(at, from.size(), to);
-}
+using test::replaced;
 
 Eigen::Vector3d centreOf(const HandModel& hand, const HandState& state, int link) {
   const TriangleMesh& mesh = hand.links[static_cast<std::size_t>(link)].mesh;
   return state.X_HL[static_cast<std::size_t>(link)] * boundingBox(mesh).center();
 }
 
-class Urdf : public ::testing::Test {
+class Urdf : public test::HandFileTest {
  protected:
-  fs::path write(const std::string& text, const std::string& name = "gripper.urdf") const {
-    const fs::path file = dir.path() / name;
-    std::ofstream(file) << text;
-    return file;
-  }
-  std::string errorOf(const std::string& text) const {
-    try {
-      io::loadHand(write(text));
-    } catch (const LoadError& e) {
-      return e.what();
-    }
-    return "";
-  }
-  test::TempDir dir;
+  Urdf() : HandFileTest("gripper.urdf") {}
 };
 
 TEST_F(Urdf, AParallelGripperLoadsInMillimetresWithItsMimicCoupled) {

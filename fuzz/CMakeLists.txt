@@ -16,14 +16,17 @@ find_package(Coin REQUIRED)
 find_package(assimp REQUIRED)
 find_package(tinyxml2 REQUIRED)
 find_package(urdfdom REQUIRED)
+find_package(mujoco REQUIRED)
 
 get_filename_component(EVOGRASP_ROOT "${CMAKE_CURRENT_SOURCE_DIR}/.." ABSOLUTE)
 set(sanitizers -fsanitize=address,undefined -fno-sanitize-recover=undefined
     -fno-omit-frame-pointer)
 
-# The loaders and what they call: io, the models and the triangle mesh.
+# The loaders and what they call: io, the models, the kinematics (the exporters') and the
+# triangle mesh.
 file(GLOB loader_sources CONFIGURE_DEPENDS
-     "${EVOGRASP_ROOT}/core/io/*.cpp" "${EVOGRASP_ROOT}/core/model/*.cpp")
+     "${EVOGRASP_ROOT}/core/io/*.cpp" "${EVOGRASP_ROOT}/core/model/*.cpp"
+     "${EVOGRASP_ROOT}/core/kinematics/*.cpp")
 add_library(evograsp_loaders STATIC ${loader_sources}
             "${EVOGRASP_ROOT}/core/geometry/TriangleMesh.cpp"
             "${EVOGRASP_ROOT}/core/geometry/PrimitiveMeshes.cpp")
@@ -33,7 +36,7 @@ target_compile_options(evograsp_loaders PRIVATE ${sanitizers} -fsanitize=fuzzer-
 target_compile_definitions(evograsp_loaders PRIVATE
   EVOGRASP_SOURCE_RESOURCE_DIR="${EVOGRASP_ROOT}/resources")
 target_link_libraries(evograsp_loaders PUBLIC Eigen3::Eigen Coin::Coin assimp::assimp
-                      tinyxml2::tinyxml2 ${urdfdom_LIBRARIES})
+                      tinyxml2::tinyxml2 ${urdfdom_LIBRARIES} mujoco::mujoco)
 target_include_directories(evograsp_loaders SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
 
 function(evograsp_fuzz_target name source)

@@ -15,5 +15,6 @@ nlohmann::json runQuality(const CommandLine& args);
 nlohmann::json runRender(const CommandLine& args);
 nlohmann::json runCompare(const CommandLine& args);
 nlohmann::json runExportHand(const CommandLine& args);
+nlohmann::json runSimulate(const CommandLine& args);
 
 }  // namespace evograsp::cli

@@ -63,7 +63,12 @@ const char* kUsage =
     "                                           every planner x pair x seed: summary.csv/json,\n"
     "                                           runs.jsonl and mean-curve plots\n"
     "  export-hand --hand H --format urdf|mjcf|graspit --out DIR\n"
-    "                                           write the hand as a new folder in that format\n";
+    "                                           write the hand as a new folder in that format\n"
+    "  simulate --hand H --object O (--pose \"...\" --dofs \"...\" [--start-dofs \"...\"] | --plan "
+    "FILE)\n"
+    "         [--mass-kg M] [--friction MU|graspit] [--push-acceleration A] [--push-seconds S] ...\n"
+    "                                           MuJoCo test: squeeze, push six ways, held or "
+    "not\n";
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -72,7 +77,8 @@ int main(int argc, char** argv) {
   const std::map<std::string, Runner> commands = {{"info", &runInfo},     {"energy", &runEnergy},
                                                   {"plan", &runPlan},     {"quality", &runQuality},
                                                   {"render", &runRender}, {"compare", &runCompare},
-                                                  {"export-hand", &runExportHand}};
+                                                  {"export-hand", &runExportHand},
+                                                  {"simulate", &runSimulate}};
   try {
     const CommandLine args(argc, argv);
     if (args.command().empty() || args.command() == "help" || args.flag("help")) {

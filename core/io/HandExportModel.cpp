@@ -98,6 +98,8 @@ ExportModel exportModel(const HandModel& hand) {
         e.lower = std::min(joint.min * e.axis_sign, joint.max * e.axis_sign);
         e.upper = std::max(joint.min * e.axis_sign, joint.max * e.axis_sign);
         e.effort = hand.dofs[static_cast<std::size_t>(joint.dof)].max_effort;
+        e.dof = joint.dof;
+        e.dof_scale = scale == 1.0 ? 1.0 : r_driver;
       } else {
         e.multiplier = joint.ratio / (scale == 1.0 ? 1.0 : scale);
         e.driver = d;  // a HandModel joint index for now

@@ -28,6 +28,8 @@ struct ExportJoint {
   double lower = 0.0, upper = 0.0;  // limits on q
   int driver = -1;                  // index of the driving joint; -1 when this one drives
   double multiplier = 1.0;
+  int dof = -1;            // the DOF a driving joint drives
+  double dof_scale = 1.0;  // a driving joint's q = dof_scale · DOF
   double effort = 0.0;
 };
 
@@ -50,8 +52,20 @@ Eigen::Matrix3d axisTurn(double axis_sign);
 // Where frame f's mesh is written, relative to the folder; empty for a frame without a mesh.
 std::string meshFileOf(const ExportModel& model, std::size_t f);
 
+// What a simulation adds to the hand's MJCF, each piece MJCF text placed where its name says.
+struct MjcfScene {
+  std::string head;                                // after <compiler>: <option>, <default>, <size>
+  std::string assets;                              // inside <asset>
+  std::string palm_attributes;                     // on the palm's <body>, e.g. ` mocap="true"`
+  std::vector<std::string> geom_attributes;        // per frame, on its mesh geom
+  std::vector<std::string> frame_geoms;            // per frame: its geoms, instead of its mesh geom
+  std::string hinge_attributes, slide_attributes;  // on each joint of that type
+  std::string world;                               // inside <worldbody>, after the hand
+  std::string tail;                                // before </mujoco>: <actuator>, <sensor>
+};
+
 // The main files' text (metres, radians), meshes named by meshFileOf.
 std::string urdfText(const ExportModel& model);
-std::string mjcfText(const ExportModel& model);
+std::string mjcfText(const ExportModel& model, const MjcfScene& scene = {});
 
 }  // namespace evograsp::io

@@ -2,7 +2,6 @@
 
 #include <cctype>
 #include <cstdint>
-#include <cstring>
 #include <fstream>
 #include <iomanip>
 #include <limits>
@@ -14,21 +13,20 @@ namespace evograsp::io {
 
 namespace {
 
-void put(std::ofstream& out, const Eigen::Vector3d& v) {
+void put(std::string& out, const Eigen::Vector3d& v) {
   const float f[3] = {static_cast<float>(v.x()), static_cast<float>(v.y()),
                       static_cast<float>(v.z())};
-  out.write(reinterpret_cast<const char*>(f), sizeof f);
+  out.append(reinterpret_cast<const char*>(f), sizeof f);
 }
 
 }  // namespace
 
-void writeBinaryStl(const std::filesystem::path& file, const TriangleMesh& mesh) {
-  std::ofstream out(file, std::ios::binary | std::ios::trunc);
-  char header[80] = {};
-  std::strncpy(header, "EvoGrasp export, millimetres", sizeof header - 1);
-  out.write(header, sizeof header);
+std::string binaryStl(const TriangleMesh& mesh) {
+  std::string out(80, '\0');
+  const char title[] = "EvoGrasp export";
+  out.replace(0, sizeof title - 1, title);
   const auto count = static_cast<std::uint32_t>(mesh.triangleCount());
-  out.write(reinterpret_cast<const char*>(&count), sizeof count);
+  out.append(reinterpret_cast<const char*>(&count), sizeof count);
   for (std::size_t t = 0; t < mesh.triangleCount(); ++t) {
     const Eigen::Vector3d a = mesh.corner(t, 0), b = mesh.corner(t, 1), c = mesh.corner(t, 2);
     const Eigen::Vector3d n = (b - a).cross(c - a);
@@ -36,11 +34,13 @@ void writeBinaryStl(const std::filesystem::path& file, const TriangleMesh& mesh)
     put(out, a);
     put(out, b);
     put(out, c);
-    const std::uint16_t attributes = 0;
-    out.write(reinterpret_cast<const char*>(&attributes), sizeof attributes);
+    out.append(2, '\0');  // attribute byte count
   }
-  out.flush();
-  if (!out) throw Error(file.string() + ": cannot write the mesh");
+  return out;
+}
+
+void writeBinaryStl(const std::filesystem::path& file, const TriangleMesh& mesh) {
+  writeTextFile(file, binaryStl(mesh));
 }
 
 std::string offText(const TriangleMesh& mesh) {

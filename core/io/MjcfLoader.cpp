@@ -1,52 +1,21 @@
 #include "core/io/MjcfLoader.h"
 
-#include <mujoco/mujoco.h>
 #include <tinyxml2.h>
 
 #include <cmath>
 #include <map>
 #include <memory>
-#include <mutex>
 #include <tuple>
 
 #include "core/Errors.h"
 #include "core/geometry/PrimitiveMeshes.h"
+#include "core/io/MujocoCompile.h"
 
 namespace evograsp::io {
 
 namespace {
 
 constexpr double kMetreToMm = 1000.0;
-
-using ModelPtr = std::unique_ptr<mjModel, decltype(&mj_deleteModel)>;
-
-// MuJoCo reports warnings through one process-wide handler (printing them by default), and its
-// compiler swaps that handler while it runs: loads are serialised, and the parser's warnings
-// are collected here rather than printed. The compiler's own come back in the error buffer.
-std::mutex mujoco_load_mutex;
-std::vector<std::string>* mujoco_warnings = nullptr;
-
-void collectWarning(const char* message) {
-  if (mujoco_warnings) mujoco_warnings->emplace_back(message);
-}
-
-ModelPtr compileMjcf(const std::filesystem::path& file, std::vector<std::string>& warnings) {
-  if (!std::filesystem::is_regular_file(file))
-    throw LoadError(file.string(), "", "cannot open the file");
-  const std::lock_guard<std::mutex> lock(mujoco_load_mutex);
-  std::vector<std::string> collected;
-  mujoco_warnings = &collected;
-  void (*previous)(const char*) = mju_user_warning;
-  mju_user_warning = collectWarning;
-  char error[2048] = "";
-  mjModel* model = mj_loadXML(file.string().c_str(), nullptr, error, sizeof error);
-  mju_user_warning = previous;
-  mujoco_warnings = nullptr;
-  if (!model) throw LoadError(file.string(), "", std::string("MuJoCo cannot compile it: ") + error);
-  if (error[0] != '\0') collected.emplace_back(error);
-  for (const std::string& w : collected) warnings.push_back(file.string() + ": MuJoCo: " + w);
-  return ModelPtr(model, mj_deleteModel);
-}
 
 Eigen::Isometry3d pose(const mjtNum* pos, const mjtNum* quat) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
@@ -87,7 +56,7 @@ class MjcfReader {
         options_(options),
         friction_(friction),
         sidecar_(readHandSidecar(file)),
-        model_(compileMjcf(file, hand_.warnings)),
+        model_(compileMjcf(file, nullptr, hand_.warnings, file.string())),
         m_(*model_) {}
 
   HandModel read() {
@@ -420,7 +389,7 @@ class MjcfReader {
   const FrictionTable& friction_;
   HandSidecar sidecar_;
   HandModel hand_;
-  ModelPtr model_;
+  MujocoModel model_;
   const mjModel& m_;
   RobotFileNames names_;
   std::vector<std::vector<int>> children_;

@@ -15,7 +15,7 @@ constexpr double kMmToMetre = 1e-3;
 
 class MjcfText {
  public:
-  explicit MjcfText(const ExportModel& model) : model_(model) {
+  MjcfText(const ExportModel& model, const MjcfScene& scene) : model_(model), scene_(scene) {
     out_ << std::setprecision(std::numeric_limits<double>::max_digits10);
     joint_of_child_.assign(model.frames.size(), -1);
     for (std::size_t j = 0; j < model.joints.size(); ++j)
@@ -24,17 +24,19 @@ class MjcfText {
 
   std::string text() {
     out_ << "<!-- Written by evograsp-cli export-hand. -->\n<mujoco model=\"" << model_.name
-         << "\">\n  <compiler angle=\"radian\" autolimits=\"true\"/>\n  <asset>\n";
+         << "\">\n  <compiler angle=\"radian\" autolimits=\"true\"/>\n"
+         << scene_.head << "  <asset>\n";
     for (std::size_t f = 0; f < model_.frames.size(); ++f)
-      if (!meshFileOf(model_, f).empty())
+      if (!meshFileOf(model_, f).empty() &&
+          (f >= scene_.frame_geoms.size() || scene_.frame_geoms[f].empty()))
         out_ << "    <mesh name=\"" << model_.frames[f].name << "\" file=\""
              << meshFileOf(model_, f) << "\" scale=\"0.001 0.001 0.001\"/>\n";
-    out_ << "  </asset>\n  <worldbody>\n";
+    out_ << scene_.assets << "  </asset>\n  <worldbody>\n";
     body(0, 2);
-    out_ << "  </worldbody>\n";
+    out_ << scene_.world << "  </worldbody>\n";
     equalities();
     excludes();
-    out_ << "</mujoco>\n";
+    out_ << scene_.tail << "</mujoco>\n";
     return out_.str();
   }
 
@@ -42,7 +44,7 @@ class MjcfText {
   void body(std::size_t f, int indent) {
     const std::string pad(static_cast<std::size_t>(indent) * 2, ' ');
     const ExportFrame& frame = model_.frames[f];
-    out_ << pad << "<body name=\"" << frame.name << "\"";
+    out_ << pad << "<body name=\"" << frame.name << "\"" << (f == 0 ? scene_.palm_attributes : "");
     const int j = joint_of_child_[f];
     if (j >= 0) {
       const ExportJoint& joint = model_.joints[static_cast<std::size_t>(j)];
@@ -59,10 +61,14 @@ class MjcfText {
       const double unit = joint.prismatic ? kMmToMetre : 1.0;
       out_ << pad << "  <joint name=\"" << joint.name << "\" type=\""
            << (joint.prismatic ? "slide" : "hinge") << "\" axis=\"0 0 " << joint.axis_sign
-           << "\" range=\"" << joint.lower * unit << " " << joint.upper * unit << "\"/>\n";
+           << "\" range=\"" << joint.lower * unit << " " << joint.upper * unit << "\""
+           << (joint.prismatic ? scene_.slide_attributes : scene_.hinge_attributes) << "/>\n";
     }
-    if (!meshFileOf(model_, f).empty())
-      out_ << pad << "  <geom type=\"mesh\" mesh=\"" << frame.name << "\"/>\n";
+    if (f < scene_.frame_geoms.size() && !scene_.frame_geoms[f].empty())
+      out_ << scene_.frame_geoms[f];
+    else if (!meshFileOf(model_, f).empty())
+      out_ << pad << "  <geom type=\"mesh\" mesh=\"" << frame.name << "\""
+           << (f < scene_.geom_attributes.size() ? scene_.geom_attributes[f] : "") << "/>\n";
     for (const ExportJoint& child : model_.joints)
       if (static_cast<std::size_t>(child.parent) == f)
         body(static_cast<std::size_t>(child.child), indent + 1);
@@ -93,14 +99,15 @@ class MjcfText {
   }
 
   const ExportModel& model_;
+  const MjcfScene& scene_;
   std::ostringstream out_;
   std::vector<int> joint_of_child_;
 };
 
 }  // namespace
 
-std::string mjcfText(const ExportModel& model) {
-  return MjcfText(model).text();
+std::string mjcfText(const ExportModel& model, const MjcfScene& scene) {
+  return MjcfText(model, scene).text();
 }
 
 }  // namespace evograsp::io

@@ -1,0 +1,183 @@
+#include "core/physics/PhysicsCheck.h"
+
+#include <chrono>
+#include <cmath>
+
+#include "core/Errors.h"
+#include "core/kinematics/HandState.h"
+#include "core/physics/PhysicsSceneModel.h"
+#include "core/physics/StartPenetration.h"
+
+namespace evograsp {
+
+namespace {
+
+using DataPtr = std::unique_ptr<mjData, decltype(&mj_deleteData)>;
+
+const char* const kWarningNames[mjNWARNING] = {
+    "near-singular inertia",
+    "contact buffer full",
+    "constraint buffer full",
+    "visual geom buffer full",
+    "bad number in qpos",
+    "bad number in qvel",
+    "bad number in qacc (unstable; MuJoCo reset the simulation)",
+    "bad number in ctrl"};
+
+// Each MuJoCo joint's value for a posture, from the DOFs (MuJoCo's units).
+void setPosture(const PhysicsSceneModel& s, const Eigen::VectorXd& dofs, mjData& d) {
+  std::vector<double> q(s.joints.size());
+  for (std::size_t j = 0; j < s.joints.size(); ++j) {
+    const SimJoint& joint = s.joints[j];
+    q[j] = joint.driver < 0 ? joint.dof_scale * dofs[joint.dof]
+                            : joint.multiplier * q[static_cast<std::size_t>(joint.driver)];
+    d.qpos[joint.qpos] = q[j] * joint.unit;
+  }
+}
+
+// The actuators' targets for a posture.
+void setTargets(const PhysicsSceneModel& s, const Eigen::VectorXd& dofs, mjData& d) {
+  for (const SimJoint& joint : s.joints)
+    if (joint.driver < 0)
+      d.ctrl[s.actuator_of_dof[static_cast<std::size_t>(joint.dof)]] =
+          joint.dof_scale * dofs[joint.dof] * joint.unit;
+}
+
+void run(const mjModel& m, mjData& d, double seconds) {
+  const auto steps = static_cast<long>(std::ceil(seconds / m.opt.timestep));
+  for (long i = 0; i < steps; ++i) mj_step(&m, &d);
+}
+
+// Targets moved linearly from `from` to `to` over `seconds`.
+void drive(const PhysicsSceneModel& s, mjData& d, const Eigen::VectorXd& from,
+           const Eigen::VectorXd& to, double seconds) {
+  const mjModel& m = *s.mj;
+  const auto steps = std::max(1L, static_cast<long>(std::ceil(seconds / m.opt.timestep)));
+  for (long i = 1; i <= steps; ++i) {
+    setTargets(s, from + (to - from) * (static_cast<double>(i) / static_cast<double>(steps)), d);
+    mj_step(&m, &d);
+  }
+}
+
+Eigen::Vector3d objectPosition(const PhysicsSceneModel& s, const mjData& d) {
+  const mjtNum* p = d.xpos + 3 * s.object_body;
+  return Eigen::Vector3d(p[0], p[1], p[2]) * 1000.0;
+}
+
+Eigen::Quaterniond objectRotation(const PhysicsSceneModel& s, const mjData& d) {
+  const mjtNum* q = d.xquat + 4 * s.object_body;
+  return Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized();
+}
+
+PushResult push(const PhysicsSceneModel& s, const mjData& squeezed, mjData& d,
+                const Eigen::Vector3d& direction) {
+  const PhysicsParameters& p = s.parameters;
+  mj_copyData(&d, s.mj.get(), &squeezed);
+  PushResult r;
+  r.force_n = direction.normalized() * p.push_acceleration * p.object_mass_kg;
+  for (int k = 0; k < 3; ++k) d.xfrc_applied[6 * s.object_body + k] = r.force_n[k];
+  const Eigen::Vector3d p0 = objectPosition(s, d);
+  const Eigen::Quaterniond q0 = objectRotation(s, d);
+  run(*s.mj, d, p.push_seconds);
+  r.displacement_mm = (objectPosition(s, d) - p0).norm();
+  r.rotation_deg = q0.angularDistance(objectRotation(s, d)) * 180.0 / M_PI;
+  r.held = r.displacement_mm < p.max_displacement_mm && r.rotation_deg < p.max_rotation_deg;
+  return r;
+}
+
+void collectWarnings(const mjData& d, std::vector<std::string>& warnings, bool& unstable) {
+  for (int w = 0; w < mjNWARNING; ++w)
+    if (d.warning[w].number > 0) {
+      warnings.push_back(std::string("MuJoCo: ") + kWarningNames[w] + " (" +
+                         std::to_string(d.warning[w].number) + " times)");
+      unstable = unstable || w == mjWARN_BADQACC || w == mjWARN_BADQPOS || w == mjWARN_BADQVEL;
+    }
+}
+
+}  // namespace
+
+PhysicsScene::PhysicsScene(const HandModel& hand, const ObjectModel& object,
+                           PhysicsParameters parameters, const FrictionTable& friction)
+    : model_(std::make_unique<PhysicsSceneModel>()) {
+  model_->parameters = std::move(parameters);
+  model_->hand = hand;
+  model_->object = object;
+  buildPhysicsModel(*model_, hand, object, friction);
+}
+
+PhysicsScene::~PhysicsScene() = default;
+
+const PhysicsParameters& PhysicsScene::parameters() const {
+  return model_->parameters;
+}
+const std::vector<std::string>& PhysicsScene::warnings() const {
+  return model_->warnings;
+}
+
+PhysicsResult PhysicsScene::simulate(const Eigen::Isometry3d& X_OH,
+                                     const Eigen::VectorXd& start_dofs,
+                                     const Eigen::VectorXd& grasp_dofs,
+                                     const Eigen::VectorXd* start_joints) const {
+  const auto start_time = std::chrono::steady_clock::now();
+  const PhysicsSceneModel& s = *model_;
+  const PhysicsParameters& p = s.parameters;
+  if (start_dofs.size() != s.dof_count || grasp_dofs.size() != s.dof_count)
+    throw InvalidArgument("physics: the hand has " + std::to_string(s.dof_count) +
+                          " DOFs, the grasp gives " + std::to_string(grasp_dofs.size()));
+  if (start_joints && start_joints->size() != static_cast<Eigen::Index>(s.joints.size()))
+    throw InvalidArgument("physics: the hand has " + std::to_string(s.joints.size()) +
+                          " joints, the start gives " + std::to_string(start_joints->size()));
+  if (!start_dofs.allFinite() || !grasp_dofs.allFinite() || !X_OH.matrix().allFinite() ||
+      (start_joints && !start_joints->allFinite()))
+    throw InvalidArgument("physics: the grasp's pose and DOFs must be finite");
+  PhysicsResult result;
+  result.warnings = s.warnings;
+  io::MujocoWarningScope scope(result.warnings);
+  const mjModel& m = *s.mj;
+  DataPtr d(mj_makeData(&m), mj_deleteData), squeezed(mj_makeData(&m), mj_deleteData);
+  const Eigen::Quaterniond q(X_OH.linear());
+  for (int k = 0; k < 3; ++k) d->mocap_pos[3 * s.palm_mocap + k] = X_OH.translation()[k] / 1000.0;
+  const double wxyz[4] = {q.w(), q.x(), q.y(), q.z()};
+  for (int k = 0; k < 4; ++k) d->mocap_quat[4 * s.palm_mocap + k] = wxyz[k];
+  setPosture(s, start_dofs, *d);
+  if (start_joints)
+    for (std::size_t j = 0; j < s.joints.size(); ++j)
+      d->qpos[s.joints[j].qpos] =
+          s.joints[j].axis_sign * (*start_joints)[static_cast<Eigen::Index>(j)] * s.joints[j].unit;
+  setTargets(s, start_dofs, *d);
+  mj_forward(&m, d.get());
+  Eigen::VectorXd joints(s.hand.jointCount());
+  if (start_joints)
+    joints = *start_joints;
+  else
+    computeJointValues(s.hand, start_dofs, joints);
+  result.penetration_mm = startPenetrationMm(s.hand, s.object, X_OH, joints);
+  bool unstable = false;
+  if (result.penetration_mm > p.max_penetration_mm) {
+    result.failure = "the hand starts inside the object";
+  } else {
+    const Eigen::VectorXd squeeze =
+        grasp_dofs + Eigen::Map<const Eigen::VectorXd>(s.squeeze.data(), s.dof_count);
+    drive(s, *d, start_dofs, grasp_dofs, p.drive_seconds);
+    drive(s, *d, grasp_dofs, squeeze, p.drive_seconds);
+    run(m, *d, p.drive_seconds);  // settle at the squeeze
+    mj_copyData(squeezed.get(), &m, d.get());
+    result.held = true;
+    for (const Eigen::Vector3d& direction : p.directions) {
+      result.directions.push_back(push(s, *squeezed, *d, direction));
+      result.held = result.held && result.directions.back().held;
+      collectWarnings(*d, result.warnings, unstable);
+    }
+    if (!result.held) result.failure = "the object slipped";
+  }
+  collectWarnings(*squeezed, result.warnings, unstable);
+  if (unstable) {
+    result.held = false;
+    result.failure = "the simulation went unstable";
+  }
+  result.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
+  return result;
+}
+
+}  // namespace evograsp

@@ -1,0 +1,148 @@
+// The physics check on analytic cases: a box squeezed between the test gripper's two fingers
+// holds against a push below μ × its grip force and slips well above it (the grip force
+// computed here from the actuator's gain and the squeeze); one finger alone never holds; the
+// same input gives the same result; bad input gets clear errors.
+#include "core/physics/PhysicsCheck.h"
+
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "core/Errors.h"
+#include "core/io/HandLoader.h"
+#include "core/io/ObjectLoader.h"
+#include "support/TempDir.h"
+#include "support/TestUrdf.h"
+
+namespace evograsp {
+namespace {
+
+// A closed box of `size` mm centred on the origin, as OFF.
+std::string boxOff(const Eigen::Vector3d& size, bool drop_a_face = false) {
+  const Eigen::Vector3d h = size / 2;
+  std::ostringstream out;
+  out << "OFF\n8 " << (drop_a_face ? 5 : 6) << " 0\n";
+  for (int i = 0; i < 8; ++i)
+    out << (i & 1 ? h.x() : -h.x()) << " " << (i & 2 ? h.y() : -h.y()) << " "
+        << (i & 4 ? h.z() : -h.z()) << "\n";
+  out << "4 0 2 3 1\n4 4 5 7 6\n4 0 1 5 4\n4 2 6 7 3\n4 1 3 7 5\n";
+  if (!drop_a_face) out << "4 0 4 6 2\n";
+  return out.str();
+}
+
+class Physics : public ::testing::Test {
+ protected:
+  HandModel gripper() const {
+    return io::loadHand(dir.write("gripper.urdf", test::kParallelGripperUrdf));
+  }
+  ObjectModel box(bool drop_a_face = false) const {
+    return io::loadObject(
+        dir.write(drop_a_face ? "open.off" : "box.off", boxOff({40, 30, 30}, drop_a_face)));
+  }
+  // The palm 50 mm below the box's centre, so that the fingers (z 10 to 90 mm) reach across it.
+  static Eigen::Isometry3d handPose() {
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.translation() = Eigen::Vector3d(0, 0, -50);
+    return X;
+  }
+  // Each finger's inner face is at 60 − v mm from the middle: v = 40 touches the 40 mm box.
+  static Eigen::VectorXd touching() { return Eigen::VectorXd::Constant(1, 40.0); }
+  static Eigen::VectorXd open() { return Eigen::VectorXd::Constant(1, 30.0); }
+  test::TempDir dir;
+};
+
+TEST_F(Physics, ABoxHoldsBelowTheFrictionLimitAndSlipsAboveIt) {
+  PhysicsParameters p;
+  // Pushes along the finger faces only, where friction alone holds the box (−z would push it
+  // onto the palm).
+  p.directions = {Eigen::Vector3d::UnitY(), -Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ()};
+  // The one actuator pushes kp × squeeze on the coupled fingers, which share it: the two
+  // contacts' normal forces add up to it, and their friction to μ times that.
+  const double grip_n = p.kp_prismatic * p.squeeze_mm * 1e-3;
+  const double limit_n = p.sliding_friction * grip_n;
+  const HandModel hand = gripper();
+  const ObjectModel object = box();
+  p.push_acceleration = 0.3 * limit_n / p.object_mass_kg;
+  const PhysicsResult weak = PhysicsScene(hand, object, p).simulate(handPose(), open(), touching());
+  EXPECT_TRUE(weak.held) << weak.failure;
+  ASSERT_EQ(weak.directions.size(), 3u);
+  for (const PushResult& r : weak.directions) EXPECT_LT(r.displacement_mm, 5.0);
+  p.push_acceleration = 3.0 * limit_n / p.object_mass_kg;
+  const PhysicsResult strong =
+      PhysicsScene(hand, object, p).simulate(handPose(), open(), touching());
+  EXPECT_FALSE(strong.held);
+  for (const PushResult& r : strong.directions) {
+    EXPECT_FALSE(r.held);
+    EXPECT_NEAR(r.force_n.norm(), 3.0 * limit_n, 1e-9);
+  }
+  EXPECT_LT(weak.penetration_mm, 1.0);
+}
+
+TEST_F(Physics, OneFingerAloneNeverHolds) {
+  // The gripper without its coupling: the right finger stays open, the left pushes alone.
+  HandModel hand = gripper();
+  hand.joints[1].dof = 0;
+  hand.joints[1].ratio = 0.0;
+  const ObjectModel object = box();
+  const PhysicsResult r =
+      PhysicsScene(hand, object, PhysicsParameters{}).simulate(handPose(), open(), touching());
+  EXPECT_FALSE(r.held);
+}
+
+TEST_F(Physics, TheSameInputGivesTheSameResult) {
+  const HandModel hand = gripper();
+  const ObjectModel object = box();
+  PhysicsParameters p;
+  p.directions = {Eigen::Vector3d(1, 1, 0), Eigen::Vector3d(0, -1, 1)};
+  const PhysicsScene scene(hand, object, p);
+  Eigen::Isometry3d X = handPose();
+  X.rotate(Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitX()));
+  const PhysicsResult a = scene.simulate(X, open(), touching());
+  const PhysicsResult b = scene.simulate(X, open(), touching());
+  ASSERT_EQ(a.directions.size(), b.directions.size());
+  EXPECT_EQ(a.held, b.held);
+  for (std::size_t i = 0; i < a.directions.size(); ++i) {
+    EXPECT_EQ(a.directions[i].displacement_mm, b.directions[i].displacement_mm);
+    EXPECT_EQ(a.directions[i].rotation_deg, b.directions[i].rotation_deg);
+  }
+}
+
+TEST_F(Physics, BadInputGetsClearErrors) {
+  const HandModel hand = gripper();
+  const ObjectModel object = box();
+  PhysicsParameters p;
+  p.object_mass_kg = 0.0;
+  EXPECT_THROW(PhysicsScene(hand, object, p), InvalidArgument);
+  p.object_mass_kg = -1.0;
+  EXPECT_THROW(PhysicsScene(hand, object, p), InvalidArgument);
+  try {
+    PhysicsScene(hand, box(true), PhysicsParameters{});
+    ADD_FAILURE() << "an open object mesh was simulated";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("not a closed mesh"), std::string::npos) << e.what();
+  }
+  HandModel still = hand;
+  still.dofs[0].default_velocity = 0.0;
+  try {
+    PhysicsScene(still, object, PhysicsParameters{});
+    ADD_FAILURE() << "a hand with no closing DOF was simulated";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("no DOF that closes"), std::string::npos) << e.what();
+  }
+  const PhysicsScene scene(hand, object, PhysicsParameters{});
+  EXPECT_THROW(scene.simulate(handPose(), Eigen::VectorXd::Zero(2), touching()), InvalidArgument);
+  // Started 10 mm inside the box (the fingers' faces at 60 − 50 mm from the middle, the box's
+  // at 20), past a 5 mm limit: a failure, not a simulation.
+  PhysicsParameters strict;
+  strict.max_penetration_mm = 5.0;
+  const PhysicsResult inside = PhysicsScene(hand, object, strict)
+                                   .simulate(handPose(), Eigen::VectorXd::Constant(1, 50.0),
+                                             Eigen::VectorXd::Constant(1, 50.0));
+  EXPECT_FALSE(inside.held);
+  EXPECT_NEAR(inside.penetration_mm, 10.0, 0.5);
+  EXPECT_EQ(inside.failure, "the hand starts inside the object");
+  EXPECT_TRUE(inside.directions.empty());
+}
+
+}  // namespace
+}  // namespace evograsp

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "app/cli/Commands.h"
+#include "app/cli/PhysicsArgs.h"
 #include "app/cli/PlanArgs.h"
 #include "app/cli/ProblemArgs.h"
 #include "core/Errors.h"
@@ -32,10 +33,36 @@ class ProgressPrinter final : public PlanObserver {
 
 }  // namespace
 
+namespace {
+
+// --simulate: each final grasp's physics check, started at its closed posture, as "physics".
+void simulateFinalGrasps(const GraspProblem& problem, const PlanResult& result,
+                         const PhysicsParameters& parameters, nlohmann::json& out) {
+  const PhysicsScene scene(problem.hand(), problem.object(), parameters);
+  for (const std::string& w : scene.warnings()) std::cerr << "warning: " << w << "\n";
+  int held = 0;
+  for (std::size_t i = 0; i < result.final_grasps.size(); ++i) {
+    const ExecutedGrasp& g = result.final_grasps[i].grasp.grasp;
+    const PhysicsResult r = scene.simulate(g.X_OH, g.dofs, g.dofs, &g.joint_values);
+    held += r.held;
+    out["final_grasps"][i]["physics"] = physicsResultJson(r);
+  }
+  out["physics_parameters"] = physicsParametersJson(parameters);
+  std::cerr << "physics: " << held << " of " << result.final_grasps.size()
+            << " final grasps held\n";
+}
+
+}  // namespace
+
 nlohmann::json runPlan(const CommandLine& args) {
   std::set<std::string> accepted = planOptionNames();
   accepted.insert({"hand", "object", "scale", "out", "contacts"});
-  args.accept(withHandFileOptions(accepted), {"no-cache"});
+  for (const std::string& name : physicsOptionNames()) accepted.insert(name);
+  args.accept(withHandFileOptions(accepted), {"no-cache", "simulate"});
+  for (const std::string& name : physicsOptionNames())
+    if (args.has(name) && !args.flag("simulate"))
+      throw UsageError{"--" + name + " sets the physics check: it needs --simulate"};
+  const PhysicsParameters physics = physicsParametersArg(args);
   const PlanRequest request = planRequestFromArgs(args);
   const auto problem = loadProblem(args);
   SearchSpace space = problem->space();
@@ -45,7 +72,8 @@ nlohmann::json runPlan(const CommandLine& args) {
   ProgressPrinter progress;
   std::cerr << "planning with " << r.planner << " (seed " << r.seed << ")\n";
   const PlanResult result = plan(*problem, space, r, &progress);
-  const nlohmann::json out = planResultJson(result, r, *problem, space);
+  nlohmann::json out = planResultJson(result, r, *problem, space);
+  if (args.flag("simulate")) simulateFinalGrasps(*problem, result, physics, out);
   int closures = 0;
   for (const RankedFinalGrasp& g : result.final_grasps) closures += g.grasp.quality.force_closure;
   std::cerr << "done: " << result.evaluations << " evaluations in " << result.seconds << " s, best "

@@ -48,6 +48,7 @@ const char* kUsage =
     "       [--sampling 1..6] [--mutation repeat|truncate] [--k-sigma K] [--seed S]\n"
     "       [--threads T] [--energy contact|final] [--random lecuyer|xoshiro]\n"
     "       [--range NAME=MIN:MAX,...] [--target-energy E] [--best-size K] [--out FILE]\n"
+    "       [--simulate [physics options]]    each final grasp's physics check, as \"physics\"\n"
     "  quality --hand H --object O (--pose \"...\" --dofs \"...\" | --state \"...\")\n"
     "       [--no-approach] [--no-close] [--approach-mm D] [--point-contacts]\n"
     "                                           final grasp: approach, close, contacts, eps, nu\n"

@@ -27,6 +27,11 @@ void split(std::vector<Piece>& pieces, std::size_t begin, std::size_t end, doubl
         points.push_back(c);
         points.push_back(c - thickness * pieces[i].normal);
       }
+    // Shared corners once: each point is work for every support query of the collider.
+    std::sort(points.begin(), points.end(), [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+      return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3);
+    });
+    points.erase(std::unique(points.begin(), points.end()), points.end());
     patches.push_back(std::move(points));
     return;
   }

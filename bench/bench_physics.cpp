@@ -1,0 +1,70 @@
+// Grasps simulated per second per core by the physics check (PhysicsScene::simulate, one thread):
+// the built-in Barrett holding the built-in glass in one of its planned force-closure grasps
+// (planner seed 1; the pose and postures below are that plan's first final grasp), and the test
+// gripper squeezing a box. The scene is compiled once, outside the timing.
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "core/io/HandLoader.h"
+#include "core/io/ObjectLoader.h"
+#include "core/physics/PhysicsCheck.h"
+#include "support/TestUrdf.h"
+
+namespace evograsp {
+namespace {
+
+namespace fs = std::filesystem;
+
+Eigen::Isometry3d pose(const Eigen::Vector3d& t_mm, const Eigen::Quaterniond& q) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = q.normalized().toRotationMatrix();
+  X.translation() = t_mm;
+  return X;
+}
+
+void BarrettGlass(benchmark::State& state) {
+  const fs::path resources = EVOGRASP_BENCH_RESOURCE_DIR;
+  const PhysicsScene scene(io::loadHand(resources / "hands/barrett/barrett.xml"),
+                           io::loadObject(resources / "objects/glass.xml"), PhysicsParameters{});
+  const Eigen::Isometry3d X_OH =
+      pose({30.574823915410523, -6.555298553644163, -37.573894578082474},
+           {0.42811078578843115, 0.5030003106727988, -0.48258281267183945, -0.5751744704595436});
+  Eigen::VectorXd dofs(4), joints(8);
+  dofs << 3.141592653589793, 1.848293993996436, 1.7306801978309507, 1.6920050108634608;
+  joints << 3.141592653589793, 1.8144715590092748, 0.6160979973827142, 3.141592653589793,
+      1.7249994322537265, 0.5768933987000903, 1.6920050108634608, 0.5640016697238187;
+  int held = 0;
+  for (auto _ : state) held += scene.simulate(X_OH, dofs, dofs, &joints).held;
+  state.counters["grasps_per_second"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["held_fraction"] =
+      static_cast<double>(held) / static_cast<double>(state.iterations());
+}
+
+void GripperBox(benchmark::State& state) {
+  const fs::path dir = fs::temp_directory_path() / "evograsp-bench-physics";
+  fs::create_directories(dir);
+  std::ofstream(dir / "gripper.urdf") << test::kParallelGripperUrdf;
+  std::ofstream(dir / "box.off") << "OFF\n8 6 0\n-20 -15 -15\n20 -15 -15\n-20 15 -15\n20 15 -15\n"
+                                    "-20 -15 15\n20 -15 15\n-20 15 15\n20 15 15\n4 0 2 3 1\n"
+                                    "4 4 5 7 6\n4 0 1 5 4\n4 2 6 7 3\n4 1 3 7 5\n4 0 4 6 2\n";
+  const PhysicsScene scene(io::loadHand(dir / "gripper.urdf"), io::loadObject(dir / "box.off"),
+                           PhysicsParameters{});
+  fs::remove_all(dir);
+  const Eigen::Isometry3d X_OH = pose({0, 0, -50}, Eigen::Quaterniond::Identity());
+  const Eigen::VectorXd open = Eigen::VectorXd::Constant(1, 30.0);
+  const Eigen::VectorXd touching = Eigen::VectorXd::Constant(1, 40.0);
+  for (auto _ : state) benchmark::DoNotOptimize(scene.simulate(X_OH, open, touching).held);
+  state.counters["grasps_per_second"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+BENCHMARK(BarrettGlass)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(5.0);
+BENCHMARK(GripperBox)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
+
+}  // namespace
+}  // namespace evograsp
+
+BENCHMARK_MAIN();

@@ -1,0 +1,78 @@
+// The physics check from the command line: plan --simulate adds a verdict to each final grasp,
+// simulate --plan gives the same verdicts on the saved plan, and bad arguments are refused.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "support/TempDir.h"
+#include "support/TestMjcf.h"
+#include "support/TestPaths.h"
+
+namespace evograsp {
+namespace {
+
+const char* const kCubeOff =
+    "OFF\n8 6 0\n-25 -25 -25\n25 -25 -25\n25 25 -25\n-25 25 -25\n-25 -25 25\n25 -25 25\n"
+    "25 25 25\n-25 25 25\n4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 2 3 7 6\n4 1 2 6 5\n4 0 4 7 3\n";
+
+TEST(CliSimulate, PlanAndSimulateGiveTheSameVerdicts) {
+  const test::TempDir dir;
+  const auto hand = dir.write("gripper.xml", test::kParallelGripperMjcf).string();
+  const auto cube = dir.write("cube.off", kCubeOff).string();
+  const auto plan_file = (dir.path() / "plan.json").string();
+  const std::string cli = test::cliPath().string();
+  const auto plan = test::runCommand(cli + " plan --hand " + hand + " --object " + cube +
+                                     " --contacts auto --seed 2 --chains 8 --chain-steps 1500"
+                                     " --final-grasps 2 --simulate --out " +
+                                     plan_file);
+  ASSERT_EQ(plan.exit_code, 0) << plan.err;
+  const auto planned = nlohmann::json::parse(plan.out);
+  ASSERT_FALSE(planned["final_grasps"].empty());
+  int held = 0;
+  for (const auto& g : planned["final_grasps"]) {
+    const auto& physics = g.at("physics");
+    EXPECT_EQ(physics["directions"].size(), 6u);
+    held += physics["held"].get<bool>();
+  }
+  EXPECT_GE(held, 1) << plan.err;  // the gripper holds the cube it closes on
+  EXPECT_EQ(planned["physics_parameters"]["mass-kg"], 0.1);
+
+  const auto again = test::runCommand(cli + " simulate --hand " + hand + " --object " + cube +
+                                      " --plan " + plan_file);
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  const auto simulated = nlohmann::json::parse(again.out);
+  ASSERT_EQ(simulated["grasps"].size(), planned["final_grasps"].size());
+  for (std::size_t i = 0; i < simulated["grasps"].size(); ++i) {
+    const auto& a = planned["final_grasps"][i]["physics"];
+    const auto& b = simulated["grasps"][i]["physics"];
+    // The same verdict. Not the same digits: the saved pose's quaternion gives back a rotation a
+    // rounding away, and contact dynamics magnify that.
+    EXPECT_EQ(a["held"], b["held"]) << i;
+    for (std::size_t d = 0; d < 6; ++d)
+      EXPECT_EQ(a["directions"][d]["held"], b["directions"][d]["held"]) << i << ", push " << d;
+  }
+}
+
+TEST(CliSimulate, BadArgumentsAreRefused) {
+  const test::TempDir dir;
+  const auto hand = dir.write("gripper.xml", test::kParallelGripperMjcf).string();
+  const auto cube = dir.write("cube.off", kCubeOff).string();
+  const std::string base =
+      test::cliPath().string() + " simulate --hand " + hand + " --object " + cube;
+  const auto both = test::runCommand(base + " --plan p.json --pose \"0 0 0 1 0 0 0\" --dofs 40");
+  EXPECT_EQ(both.exit_code, 2) << both.err;
+  const auto mass = test::runCommand(base + " --pose \"0 0 -50 1 0 0 0\" --dofs 40 --mass-kg 0");
+  EXPECT_EQ(mass.exit_code, 1);
+  EXPECT_NE(mass.err.find("object mass"), std::string::npos) << mass.err;
+  const auto friction =
+      test::runCommand(base + " --pose \"0 0 -50 1 0 0 0\" --dofs 40 --friction sticky");
+  EXPECT_EQ(friction.exit_code, 2) << friction.err;
+  const auto no_flag = test::runCommand(test::cliPath().string() + " plan --hand " + hand +
+                                        " --object " + cube + " --mass-kg 0.2");
+  EXPECT_EQ(no_flag.exit_code, 2);
+  EXPECT_NE(no_flag.err.find("--simulate"), std::string::npos) << no_flag.err;
+}
+
+}  // namespace
+}  // namespace evograsp

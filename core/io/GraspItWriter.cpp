@@ -105,8 +105,7 @@ bool hasDhJoints(const HandModel& hand) {
 
 }  // namespace
 
-fs::path writeGraspItFiles(const HandModel& source, const fs::path& dir,
-                           std::vector<std::string>& warnings) {
+fs::path writeGraspItFiles(const HandModel& source, const fs::path& dir) {
   const HandModel hand = hasDhJoints(source) ? source : withDhJoints(source);
   fs::create_directories(dir / "iv");
   for (const Link& link : hand.links) {
@@ -145,7 +144,6 @@ fs::path writeGraspItFiles(const HandModel& source, const fs::path& dir,
   out << "</robot>\n";
   const fs::path file = fileStem(name) + ".xml";
   writeTextFile(dir / file, out.str());
-  (void)warnings;
   return file;
 }
 

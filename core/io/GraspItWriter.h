@@ -12,7 +12,6 @@ namespace evograsp::io {
 // per link, eigen/ and virtual/ files. Returns the robot file's name. GraspIt! joints are pure
 // DH: a hand whose joints have frames ahead of their DH motion (URDF and MJCF hands) is written
 // with DH chains rebuilt from its joint axes (withDhJoints).
-std::filesystem::path writeGraspItFiles(const HandModel& hand, const std::filesystem::path& dir,
-                                        std::vector<std::string>& warnings);
+std::filesystem::path writeGraspItFiles(const HandModel& hand, const std::filesystem::path& dir);
 
 }  // namespace evograsp::io

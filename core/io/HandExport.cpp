@@ -85,7 +85,7 @@ HandExportResult exportHand(const HandModel& hand, HandFormat format, const fs::
   const fs::path stage = stagingFolder(dir);
   try {
     const fs::path main = format == HandFormat::GraspIt
-                              ? writeGraspItFiles(hand, stage, result.warnings)
+                              ? writeGraspItFiles(hand, stage)
                               : writeRobotFiles(hand, format, stage, result.warnings);
     try {
       loadHand(stage / main);  // what was written must load

@@ -57,7 +57,6 @@ struct MjcfScene {
   std::string head;                                // after <compiler>: <option>, <default>, <size>
   std::string assets;                              // inside <asset>
   std::string palm_attributes;                     // on the palm's <body>, e.g. ` mocap="true"`
-  std::vector<std::string> geom_attributes;        // per frame, on its mesh geom
   std::vector<std::string> frame_geoms;            // per frame: its geoms, instead of its mesh geom
   std::string hinge_attributes, slide_attributes;  // on each joint of that type
   std::string world;                               // inside <worldbody>, after the hand

@@ -67,8 +67,7 @@ class MjcfText {
     if (f < scene_.frame_geoms.size() && !scene_.frame_geoms[f].empty())
       out_ << scene_.frame_geoms[f];
     else if (!meshFileOf(model_, f).empty())
-      out_ << pad << "  <geom type=\"mesh\" mesh=\"" << frame.name << "\""
-           << (f < scene_.geom_attributes.size() ? scene_.geom_attributes[f] : "") << "/>\n";
+      out_ << pad << "  <geom type=\"mesh\" mesh=\"" << frame.name << "\"/>\n";
     for (const ExportJoint& child : model_.joints)
       if (static_cast<std::size_t>(child.parent) == f)
         body(static_cast<std::size_t>(child.child), indent + 1);

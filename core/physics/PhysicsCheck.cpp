@@ -85,11 +85,13 @@ PushResult push(const PhysicsSceneModel& s, const mjData& squeezed, mjData& d,
   return r;
 }
 
-void collectWarnings(const mjData& d, std::vector<std::string>& warnings, bool& unstable) {
+// The warnings `d` raised since `since` (its state when it was copied, or null for all).
+void collectWarnings(const mjData& d, const mjData* since, std::vector<std::string>& warnings,
+                     bool& unstable) {
   for (int w = 0; w < mjNWARNING; ++w)
-    if (d.warning[w].number > 0) {
-      warnings.push_back(std::string("MuJoCo: ") + kWarningNames[w] + " (" +
-                         std::to_string(d.warning[w].number) + " times)");
+    if (const int count = d.warning[w].number - (since ? since->warning[w].number : 0); count > 0) {
+      warnings.push_back(std::string("MuJoCo: ") + kWarningNames[w] + " (" + std::to_string(count) +
+                         " times)");
       unstable = unstable || w == mjWARN_BADQACC || w == mjWARN_BADQPOS || w == mjWARN_BADQVEL;
     }
 }
@@ -166,11 +168,11 @@ PhysicsResult PhysicsScene::simulate(const Eigen::Isometry3d& X_OH,
     for (const Eigen::Vector3d& direction : p.directions) {
       result.directions.push_back(push(s, *squeezed, *d, direction));
       result.held = result.held && result.directions.back().held;
-      collectWarnings(*d, result.warnings, unstable);
+      collectWarnings(*d, squeezed.get(), result.warnings, unstable);
     }
     if (!result.held) result.failure = "the object slipped";
   }
-  collectWarnings(*squeezed, result.warnings, unstable);
+  collectWarnings(result.directions.empty() ? *d : *squeezed, nullptr, result.warnings, unstable);
   if (unstable) {
     result.held = false;
     result.failure = "the simulation went unstable";

@@ -17,6 +17,7 @@
 #include "support/HandFileTest.h"
 #include "support/TempDir.h"
 #include "support/TestMjcf.h"
+#include "support/TestUrdf.h"
 
 namespace evograsp {
 namespace {
@@ -30,27 +31,28 @@ class Mjcf : public test::HandFileTest {
   Mjcf() : HandFileTest("gripper.xml") {}
 };
 
-TEST_F(Mjcf, AParallelGripperLoadsInMillimetresWithItsEqualityCoupled) {
+// The same gripper as URDF (checked in UrdfLoader_test) and as MJCF: the same hand.
+TEST_F(Mjcf, AParallelGripperLoadsAsItsUrdfTwinDoes) {
   const HandModel hand = io::loadHand(write(test::kParallelGripperMjcf));
+  const HandModel twin = io::loadHand(write(test::kParallelGripperUrdf, "gripper.urdf"));
   EXPECT_EQ(hand.source_format, "mjcf");
-  EXPECT_EQ(hand.name, "test_gripper");
-  ASSERT_EQ(hand.dofCount(), 1);
-  ASSERT_EQ(hand.jointCount(), 2);
-  ASSERT_EQ(hand.linkCount(), 3);
-  EXPECT_EQ(hand.dofs[0].joints, (std::vector<int>{0, 1}));
-  EXPECT_DOUBLE_EQ(hand.dofs[0].min, 0.0);
-  EXPECT_DOUBLE_EQ(hand.dofs[0].max, 50.0);
-  EXPECT_TRUE(boundingBox(hand.links[0].mesh).size().isApprox(Eigen::Vector3d(160, 30, 20)));
-  HandState state(hand);
-  setDofValues(hand, Eigen::VectorXd::Constant(1, 20.0), state);
-  // Each finger has slid 20 mm toward the middle: 130 − 40 = 90 mm apart.
-  const auto centre = [&](int link) {
-    return (state.X_HL[static_cast<std::size_t>(link)] *
-            boundingBox(hand.links[static_cast<std::size_t>(link)].mesh).center())
-        .eval();
-  };
-  EXPECT_TRUE(centre(1).isApprox(Eigen::Vector3d(-45, 0, 50), 1e-12));
-  EXPECT_TRUE(centre(2).isApprox(Eigen::Vector3d(45, 0, 50), 1e-12));
+  EXPECT_EQ(hand.name, twin.name);
+  ASSERT_EQ(hand.dofCount(), twin.dofCount());
+  ASSERT_EQ(hand.linkCount(), twin.linkCount());
+  EXPECT_EQ(hand.dofs[0].joints, twin.dofs[0].joints);
+  EXPECT_DOUBLE_EQ(hand.dofs[0].min, twin.dofs[0].min);
+  EXPECT_DOUBLE_EQ(hand.dofs[0].max, twin.dofs[0].max);
+  HandState state(hand), twin_state(twin);
+  for (const double q : {0.0, 20.0, 50.0}) {
+    setDofValues(hand, Eigen::VectorXd::Constant(1, q), state);
+    setDofValues(twin, Eigen::VectorXd::Constant(1, q), twin_state);
+    for (std::size_t l = 0; l < hand.links.size(); ++l) {
+      const Aabb a = boundingBox(hand.links[l].mesh), b = boundingBox(twin.links[l].mesh);
+      EXPECT_TRUE((state.X_HL[l] * a.center()).isApprox(twin_state.X_HL[l] * b.center(), 1e-12))
+          << "link " << l << " at " << q;
+      EXPECT_TRUE(a.size().isApprox(b.size(), 1e-12)) << "link " << l;
+    }
+  }
 }
 
 TEST_F(Mjcf, LinksArePosedWhereMuJoCosKinematicsPutsThem) {

@@ -12,6 +12,7 @@
 #include "app/cli/ComparePlots.h"
 #include "app/cli/CompareRun.h"
 #include "app/cli/CompareSummary.h"
+#include "app/cli/PhysicsArgs.h"
 #include "app/cli/PlanArgs.h"
 #include "app/cli/ProblemArgs.h"
 #include "app/cli/SharedProblems.h"
@@ -38,7 +39,8 @@ void acceptCompareOptions(const CommandLine& args) {
   accepted.erase("seed");
   const std::set<std::string> own = compareOptionNames();
   accepted.insert(own.begin(), own.end());
-  args.accept(accepted, {"no-cache"});
+  for (const std::string& name : physicsOptionNames()) accepted.insert(name);
+  args.accept(accepted, {"no-cache", "simulate"});
 }
 
 // Pairs first, then planners, then seeds: the runs of one pair come together, so few problems
@@ -65,6 +67,8 @@ nlohmann::json runCompare(const CommandLine& args) {
   const CompareOptions options = compareOptionsFromArgs(args);
   // The per-planner --threads is compare's own; every other plan option goes to every run.
   const PlanRequest base = planRequestFromArgs(args.without("threads"));
+  const std::optional<PhysicsParameters> physics = simulateArg(args);
+  const PhysicsParameters* simulate = physics ? &*physics : nullptr;
   const std::vector<ModelPair> pairs =
       comparePairs(options.pairs, io::ResourceLocator::fromEnvironment());
   io::ObjectLoadOptions load;
@@ -97,7 +101,7 @@ nlohmann::json runCompare(const CommandLine& args) {
                         const auto pair =
                             stop.stopRequested() ? nullptr : problems.acquire(spec.pair);
                         if (pair && !stop.stopRequested())
-                          log.add(runComparisonRun(spec, *pair, base, stop));
+                          log.add(runComparisonRun(spec, *pair, base, stop, simulate));
                         problems.release(spec.pair);
                       }});
     runSlotJobs(jobs, options.jobs, options.cores, stop);

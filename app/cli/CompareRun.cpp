@@ -24,10 +24,29 @@ void fillFromResult(const PlanResult& result, RunRow& row) {
   row.curves = result.curves;
 }
 
+// Each final grasp in the physics check, started at its closed posture.
+void simulateFinalGrasps(const PlanResult& result, const GraspProblem& problem,
+                         const PhysicsParameters& physics, RunRow& row) {
+  try {
+    const PhysicsScene scene(problem.hand(), problem.object(), physics);
+    int held = 0;
+    for (const RankedFinalGrasp& g : result.final_grasps) {
+      const ExecutedGrasp& e = g.grasp.grasp;
+      const bool ok = scene.simulate(e.X_OH, e.dofs, e.dofs, &e.joint_values).held;
+      held += ok;
+      row.physics_force_closure_held += ok && g.grasp.quality.force_closure;
+    }
+    row.physics_held = held;
+  } catch (const std::exception& e) {
+    row.physics_error = e.what();
+  }
+}
+
 }  // namespace
 
 RunRow runComparisonRun(const RunSpec& spec, const SharedProblems::Loaded& pair,
-                        const PlanRequest& base, const StopToken& stop) {
+                        const PlanRequest& base, const StopToken& stop,
+                        const PhysicsParameters* physics) {
   RunRow row;
   row.spec = spec;
   if (!pair.problem) {
@@ -43,6 +62,8 @@ RunRow runComparisonRun(const RunSpec& spec, const SharedProblems::Loaded& pair,
     TimeCurveRecorder times;
     const PlanResult result = plan(*pair.problem, *pair.space, request, &times, &stop);
     fillFromResult(result, row);
+    if (physics && result.stop_reason != StopReason::StopRequested)
+      simulateFinalGrasps(result, *pair.problem, *physics, row);
     row.time_curve = times.take();
     // The seconds curve ends where the search did, holding its final best.
     if (row.best_energy)
@@ -75,6 +96,11 @@ nlohmann::json runRowJson(const RunRow& row, const ModelPair& pair) {
           {"final_seconds", orNull(row.final_seconds)},
           {"final_grasps", orNull(row.final_grasps)},
           {"force_closure_final", orNull(row.force_closure_final)},
+          {"physics_held", row.physics_held ? nlohmann::json(*row.physics_held) : nullptr},
+          {"physics_force_closure_held",
+           row.physics_held ? nlohmann::json(row.physics_force_closure_held) : nullptr},
+          {"physics_error",
+           row.physics_error.empty() ? nlohmann::json(nullptr) : nlohmann::json(row.physics_error)},
           {"stop_reason",
            row.stop_reason.empty() ? nlohmann::json(nullptr) : nlohmann::json(row.stop_reason)},
           {"error", row.ok() ? nlohmann::json(nullptr) : nlohmann::json(row.error)}};

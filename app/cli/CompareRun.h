@@ -8,6 +8,7 @@
 
 #include "app/cli/SharedProblems.h"
 #include "app/cli/TimeCurveRecorder.h"
+#include "core/physics/PhysicsCheck.h"
 #include "core/planners/PlanRequest.h"
 
 namespace evograsp::cli {
@@ -33,6 +34,10 @@ struct RunRow {
   double final_seconds = 0.0;  // of which the final stage
   int final_grasps = 0;
   int force_closure_final = 0;  // final grasps in force closure
+  // With --simulate: final grasps the physics check held, and of them those in force closure.
+  std::optional<int> physics_held;
+  int physics_force_closure_held = 0;
+  std::string physics_error;  // why the physics check could not run; the plan's row stands
   std::string stop_reason;
   std::string contact_mode;  // of the pair's problem; empty when it failed to load
   std::string error;         // empty for a run that finished
@@ -42,10 +47,11 @@ struct RunRow {
   bool ok() const { return error.empty(); }
 };
 
-// Plans once with `base` made into the spec's planner, seed and threads. Never throws: every
-// failure becomes the row's error.
+// Plans once with `base` made into the spec's planner, seed and threads, then, given `physics`,
+// tests each final grasp in it. Never throws: every failure becomes the row's error.
 RunRow runComparisonRun(const RunSpec& spec, const SharedProblems::Loaded& pair,
-                        const PlanRequest& base, const StopToken& stop);
+                        const PlanRequest& base, const StopToken& stop,
+                        const PhysicsParameters* physics = nullptr);
 
 // The row as written to runs.jsonl and summary.json (without the curves).
 nlohmann::json runRowJson(const RunRow& row, const ModelPair& pair);

@@ -34,7 +34,8 @@ SummaryRow summariseOne(const std::vector<RunRow>& rows, std::size_t pair,
   SummaryRow s;
   s.pair = pair;
   s.planner = planner;
-  std::vector<double> energies, seconds, evaluations, closures;
+  std::vector<double> energies, seconds, evaluations, closures, held;
+  int closures_simulated = 0, closures_held = 0;
   for (const RunRow& r : rows) {
     if (r.spec.pair != pair || r.spec.planner != planner) continue;
     ++s.runs;
@@ -48,11 +49,19 @@ SummaryRow summariseOne(const std::vector<RunRow>& rows, std::size_t pair,
     evaluations.push_back(static_cast<double>(r.evaluations));
     closures.push_back(r.force_closure_final);
     s.runs_with_force_closure += r.force_closure_final > 0 ? 1 : 0;
+    if (r.physics_held) {
+      held.push_back(*r.physics_held);
+      closures_simulated += r.force_closure_final;
+      closures_held += r.physics_force_closure_held;
+    }
   }
   addEnergyStatistics(std::move(energies), s);
   s.mean_seconds = meanOf(seconds);
   s.mean_evaluations = meanOf(evaluations);
   s.mean_force_closure_final = meanOf(closures);
+  s.mean_physics_held = meanOf(held);
+  if (closures_simulated > 0)
+    s.physics_held_of_force_closure = static_cast<double>(closures_held) / closures_simulated;
   return s;
 }
 
@@ -87,6 +96,10 @@ const Column kColumns[] = {
      [](const SummaryRow& s, const ModelPair&) -> nlohmann::json {
        return s.runs_with_force_closure;
      }},
+    {"physics_held_of_force_closure",
+     [](const SummaryRow& s, const ModelPair&) { return opt(s.physics_held_of_force_closure); }},
+    {"mean_physics_held",
+     [](const SummaryRow& s, const ModelPair&) { return opt(s.mean_physics_held); }},
     {"error",
      [](const SummaryRow& s, const ModelPair&) -> nlohmann::json {
        return s.first_error.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.first_error);

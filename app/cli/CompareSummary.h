@@ -20,6 +20,9 @@ struct SummaryRow {
   std::optional<double> mean, sd, median, best, worst;  // best energy; sd is the sample's
   std::optional<double> mean_seconds, mean_evaluations, mean_force_closure_final;
   int runs_with_force_closure = 0;  // finished runs with at least one force-closure final grasp
+  // With --simulate: the fraction of force-closure final grasps that held in physics (pooled
+  // over the runs), and the mean count of final grasps held per run.
+  std::optional<double> physics_held_of_force_closure, mean_physics_held;
   std::string first_error;
 };
 

@@ -56,6 +56,14 @@ PhysicsParameters physicsParametersArg(const CommandLine& args) {
   return p;
 }
 
+std::optional<PhysicsParameters> simulateArg(const CommandLine& args) {
+  if (args.flag("simulate")) return physicsParametersArg(args);
+  for (const std::string& name : physicsOptionNames())
+    if (args.has(name))
+      throw UsageError{"--" + name + " sets the physics check: it needs --simulate"};
+  return std::nullopt;
+}
+
 nlohmann::json physicsParametersJson(const PhysicsParameters& p) {
   nlohmann::json j = {{"friction", p.graspit_friction ? nlohmann::json("graspit")
                                                       : nlohmann::json(p.sliding_friction)}};

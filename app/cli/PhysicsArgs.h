@@ -1,6 +1,7 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <string>
 
@@ -13,6 +14,9 @@ namespace evograsp::cli {
 std::set<std::string> physicsOptionNames();
 // PhysicsParameters from those options, the defaults for the rest. UsageError for bad values.
 PhysicsParameters physicsParametersArg(const CommandLine& args);
+// For plan and compare: the parameters when the --simulate flag is given, else none (and any
+// physics option without it is a UsageError).
+std::optional<PhysicsParameters> simulateArg(const CommandLine& args);
 
 nlohmann::json physicsParametersJson(const PhysicsParameters& p);
 // held, failure, directions (force, displacement_mm, rotation_deg, held), penetration_mm,

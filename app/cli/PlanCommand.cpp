@@ -59,10 +59,7 @@ nlohmann::json runPlan(const CommandLine& args) {
   accepted.insert({"hand", "object", "scale", "out", "contacts"});
   for (const std::string& name : physicsOptionNames()) accepted.insert(name);
   args.accept(withHandFileOptions(accepted), {"no-cache", "simulate"});
-  for (const std::string& name : physicsOptionNames())
-    if (args.has(name) && !args.flag("simulate"))
-      throw UsageError{"--" + name + " sets the physics check: it needs --simulate"};
-  const PhysicsParameters physics = physicsParametersArg(args);
+  const std::optional<PhysicsParameters> physics = simulateArg(args);
   const PlanRequest request = planRequestFromArgs(args);
   const auto problem = loadProblem(args);
   SearchSpace space = problem->space();
@@ -73,7 +70,7 @@ nlohmann::json runPlan(const CommandLine& args) {
   std::cerr << "planning with " << r.planner << " (seed " << r.seed << ")\n";
   const PlanResult result = plan(*problem, space, r, &progress);
   nlohmann::json out = planResultJson(result, r, *problem, space);
-  if (args.flag("simulate")) simulateFinalGrasps(*problem, result, physics, out);
+  if (physics) simulateFinalGrasps(*problem, result, *physics, out);
   int closures = 0;
   for (const RankedFinalGrasp& g : result.final_grasps) closures += g.grasp.quality.force_closure;
   std::cerr << "done: " << result.evaluations << " evaluations in " << result.seconds << " s, best "

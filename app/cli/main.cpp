@@ -61,6 +61,7 @@ const char* kUsage =
     "          [--threads T | --threads evo=2,sa=1] [--jobs J] [--cores C] [--out-dir "
     "compare-out]\n"
     "          [--plot-size 1000x700] [--scale S] [any plan option but --planner and --seed]\n"
+    "          [--simulate [physics options]]   physics_held_of_force_closure, mean_physics_held\n"
     "                                           every planner x pair x seed: summary.csv/json,\n"
     "                                           runs.jsonl and mean-curve plots\n"
     "  export-hand --hand H --format urdf|mjcf|graspit --out DIR\n"

@@ -54,6 +54,34 @@ TEST(CliSimulate, PlanAndSimulateGiveTheSameVerdicts) {
   }
 }
 
+TEST(CliSimulate, CompareReportsTheGraspsHeldInPhysics) {
+  const test::TempDir dir;
+  const auto hand = dir.write("gripper.xml", test::kParallelGripperMjcf).string();
+  const auto cube = dir.write("cube.off", kCubeOff).string();
+  const auto pairs = dir.write("pairs.txt", hand + " " + cube + "\n");
+  const auto out = dir.path() / "out";
+  const auto r = test::runCommand("env -u DISPLAY " + test::cliPath().string() +
+                                  " compare --pairs " + pairs.string() +
+                                  " --planners evo --seeds 1-2 --contacts auto --chains 8"
+                                  " --chain-steps 1500 --final-grasps 2 --simulate --out-dir " +
+                                  out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto summary = nlohmann::json::parse(r.out);
+  const auto& row = summary["summary"][0];
+  ASSERT_FALSE(row["physics_held_of_force_closure"].is_null()) << summary.dump(2);
+  EXPECT_GE(row["physics_held_of_force_closure"].get<double>(), 0.0);
+  EXPECT_LE(row["physics_held_of_force_closure"].get<double>(), 1.0);
+  EXPECT_GT(row["mean_physics_held"].get<double>(), 0.0);  // the gripper holds the cube
+  std::ifstream runs(out / "runs.jsonl");
+  int lines = 0;
+  for (std::string line; std::getline(runs, line); ++lines) {
+    const auto run = nlohmann::json::parse(line);
+    EXPECT_LE(run["physics_held"].get<int>(), run["final_grasps"].get<int>());
+    EXPECT_LE(run["physics_force_closure_held"].get<int>(), run["physics_held"].get<int>());
+  }
+  EXPECT_EQ(lines, 2);
+}
+
 TEST(CliSimulate, BadArgumentsAreRefused) {
   const test::TempDir dir;
   const auto hand = dir.write("gripper.xml", test::kParallelGripperMjcf).string();

@@ -2,6 +2,7 @@
 
 #include <tinyxml2.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -83,9 +84,8 @@ class MjcfReader {
     if (hand_.links[0].mesh.empty())
       throw LoadError(file_, bodyElement(root),
                       "the hand's root body and the bodies welded to it have no geometry");
-    HandSidecar sidecar = sidecar_;
-    addExcludedPairs(sidecar);
-    finishRobotHand(hand_, names_, sidecar, options_, friction_);
+    finishRobotHand(hand_, names_, sidecar_, options_, friction_);
+    addExcludedPairs();
     return std::move(hand_);
   }
 
@@ -373,14 +373,19 @@ class MjcfReader {
     return m;
   }
 
-  // MJCF's <contact><exclude> pairs, by the links their bodies became.
-  void addExcludedPairs(HandSidecar& sidecar) const {
+  // MJCF's <contact><exclude> pairs, by the links their bodies became; a body outside the hand
+  // or on a link without geometry (dropped) has nothing to exclude.
+  void addExcludedPairs() {
+    const auto linkOf = [&](int body) {
+      const auto link = body_link_.find(body);
+      if (link == body_link_.end()) return -1;
+      const auto at = std::find(names_.links.begin(), names_.links.end(), link->second);
+      return at == names_.links.end() ? -1 : static_cast<int>(at - names_.links.begin());
+    };
     for (int e = 0; e < m_.nexclude; ++e) {
       const int signature = m_.exclude_signature[e];
-      const auto a = body_link_.find((signature >> 16) - 1);
-      const auto b = body_link_.find((signature & 0xFFFF) - 1);
-      if (a != body_link_.end() && b != body_link_.end() && a->second != b->second)
-        sidecar.disabled_collisions.emplace_back(a->second, b->second);
+      const int a = linkOf((signature >> 16) - 1), b = linkOf((signature & 0xFFFF) - 1);
+      if (a >= 0 && b >= 0 && a != b) hand_.disabled_collisions.emplace_back(a, b);
     }
   }
 

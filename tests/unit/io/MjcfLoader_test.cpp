@@ -55,6 +55,22 @@ TEST_F(Mjcf, AParallelGripperLoadsAsItsUrdfTwinDoes) {
   }
 }
 
+TEST_F(Mjcf, ContactExcludesBecomeDisabledCollisions) {
+  // A body welded to the palm ("bare") is part of the palm link: its exclude with the palm is
+  // within one link, and nothing.
+  std::string text = test::replaced(
+      test::kParallelGripperMjcf, "</equality>",
+      "</equality>\n  <contact><exclude body1=\"left_finger\" body2=\"right_finger\"/>"
+      "<exclude body1=\"base\" body2=\"bare\"/></contact>");
+  text = test::replaced(text, "<body name=\"right_finger\"",
+                        "<body name=\"bare\" pos=\"0 0.1 0\"/>\n      <body name=\"right_finger\"");
+  const HandModel hand = io::loadHand(write(text));
+  ASSERT_EQ(hand.disabled_collisions.size(), 1u);
+  const auto [a, b] = hand.disabled_collisions[0];
+  EXPECT_EQ(hand.links[static_cast<std::size_t>(a)].body, "left_finger");
+  EXPECT_EQ(hand.links[static_cast<std::size_t>(b)].body, "right_finger");
+}
+
 TEST_F(Mjcf, LinksArePosedWhereMuJoCosKinematicsPutsThem) {
   io::HandFileOptions options;
   options.hand_root = "palm";

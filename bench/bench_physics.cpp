@@ -10,6 +10,7 @@
 #include "core/io/HandLoader.h"
 #include "core/io/ObjectLoader.h"
 #include "core/physics/PhysicsCheck.h"
+#include "support/TestMeshes.h"
 #include "support/TestUrdf.h"
 
 namespace evograsp {
@@ -47,9 +48,7 @@ void GripperBox(benchmark::State& state) {
   const fs::path dir = fs::temp_directory_path() / "evograsp-bench-physics";
   fs::create_directories(dir);
   std::ofstream(dir / "gripper.urdf") << test::kParallelGripperUrdf;
-  std::ofstream(dir / "box.off") << "OFF\n8 6 0\n-20 -15 -15\n20 -15 -15\n-20 15 -15\n20 15 -15\n"
-                                    "-20 -15 15\n20 -15 15\n-20 15 15\n20 15 15\n4 0 2 3 1\n"
-                                    "4 4 5 7 6\n4 0 1 5 4\n4 2 6 7 3\n4 1 3 7 5\n4 0 4 6 2\n";
+  std::ofstream(dir / "box.off") << test::boxOff(Eigen::Vector3d(40, 30, 30));
   const PhysicsScene scene(io::loadHand(dir / "gripper.urdf"), io::loadObject(dir / "box.off"),
                            PhysicsParameters{});
   fs::remove_all(dir);

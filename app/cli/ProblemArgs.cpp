@@ -51,13 +51,17 @@ HandModel loadHandArg(const CommandLine& args, const io::ResourceLocator& resour
   return io::loadHand(resources.hand(args.required("hand")), FrictionTable{}, urdf);
 }
 
+ObjectModel loadObjectArg(const CommandLine& args, const io::ResourceLocator& resources) {
+  io::ObjectLoadOptions options;
+  if (const auto scale = args.number("scale")) options.bare_mesh_scale = *scale;
+  return io::loadObject(resources.object(args.required("object")), options);
+}
+
 std::unique_ptr<GraspProblem> loadProblem(const CommandLine& args, FieldFill fill) {
   const auto start = std::chrono::steady_clock::now();
   const auto resources = io::ResourceLocator::fromEnvironment();
   HandModel hand = loadHandArg(args, resources);
-  io::ObjectLoadOptions options;
-  if (const auto scale = args.number("scale")) options.bare_mesh_scale = *scale;
-  ObjectModel object = io::loadObject(resources.object(args.required("object")), options);
+  ObjectModel object = loadObjectArg(args, resources);
   for (const auto& w : hand.warnings) std::cerr << "warning: " << w << "\n";
   for (const auto& w : object.warnings) std::cerr << "warning: " << w << "\n";
   const BuildCache cache(

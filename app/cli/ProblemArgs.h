@@ -32,6 +32,8 @@ std::set<std::string> handFileOptionNames();
 std::set<std::string> withHandFileOptions(std::set<std::string> accepted);
 // The hand --hand names (a built-in name or a file), read with those options.
 HandModel loadHandArg(const CommandLine& args, const io::ResourceLocator& resources);
+// --object (a built-in name or a file; --scale for bare meshes).
+ObjectModel loadObjectArg(const CommandLine& args, const io::ResourceLocator& resources);
 
 // The --contacts value, nullopt when absent (the hand's default then applies). A bare
 // --contacts (energy's flag listing the terms) is not a mode. UsageError for other values.

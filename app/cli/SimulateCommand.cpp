@@ -5,7 +5,6 @@
 #include "app/cli/PhysicsArgs.h"
 #include "app/cli/ProblemArgs.h"
 #include "core/Errors.h"
-#include "core/io/ObjectLoader.h"
 #include "core/io/ResourceLocator.h"
 #include "core/planners/PlanJson.h"
 
@@ -73,9 +72,7 @@ nlohmann::json runSimulate(const CommandLine& args) {
   const PhysicsParameters parameters = physicsParametersArg(args);
   const auto resources = io::ResourceLocator::fromEnvironment();
   const HandModel hand = loadHandArg(args, resources);
-  io::ObjectLoadOptions options;
-  if (const auto scale = args.number("scale")) options.bare_mesh_scale = *scale;
-  const ObjectModel object = io::loadObject(resources.object(args.required("object")), options);
+  const ObjectModel object = loadObjectArg(args, resources);
   const PhysicsScene scene(hand, object, parameters);
   for (const std::string& w : scene.warnings()) std::cerr << "warning: " << w << "\n";
   nlohmann::json out;

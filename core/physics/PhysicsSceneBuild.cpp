@@ -31,31 +31,40 @@ void checkObject(const ObjectModel& object) {
                 "' has no volume (or faces inward): the physics check needs its inertia");
 }
 
+// Each number the protocol takes, and whether 0 is allowed for it.
+struct NumberRule {
+  double PhysicsParameters::*field;
+  const char* name;
+  bool zero_allowed;
+};
+
+const NumberRule kNumberRules[] = {
+    {&PhysicsParameters::object_mass_kg, "the object mass", false},
+    {&PhysicsParameters::timestep, "the timestep", false},
+    {&PhysicsParameters::contact_patch_mm, "the contact patch radius", false},
+    {&PhysicsParameters::kp_revolute, "kp for revolute joints", false},
+    {&PhysicsParameters::kp_prismatic, "kp for prismatic joints", false},
+    {&PhysicsParameters::max_displacement_mm, "the displacement limit", false},
+    {&PhysicsParameters::max_rotation_deg, "the rotation limit", false},
+    {&PhysicsParameters::sliding_friction, "the sliding friction", true},
+    {&PhysicsParameters::torsional_friction, "the torsional friction", true},
+    {&PhysicsParameters::squeeze_rad, "the squeeze", true},
+    {&PhysicsParameters::squeeze_mm, "the squeeze", true},
+    {&PhysicsParameters::drive_seconds, "the drive time", true},
+    {&PhysicsParameters::push_seconds, "the push time", true},
+    {&PhysicsParameters::push_acceleration, "the push acceleration", true},
+    {&PhysicsParameters::max_penetration_mm, "the penetration limit", true},
+};
+
 void checkParameters(const PhysicsParameters& p) {
-  const auto positive = [](double v, const char* name) {
-    if (!(v > 0) || !std::isfinite(v))
-      throw InvalidArgument(std::string("physics: ") + name + " must be positive and finite");
-  };
-  const auto nonNegative = [](double v, const char* name) {
-    if (!(v >= 0) || !std::isfinite(v))
-      throw InvalidArgument(std::string("physics: ") + name + " must be finite and not negative");
-  };
-  positive(p.object_mass_kg, "the object mass");
-  positive(p.timestep, "the timestep");
-  positive(p.contact_patch_mm, "the contact patch radius");
+  for (const NumberRule& rule : kNumberRules) {
+    const double v = p.*rule.field;
+    if (!std::isfinite(v) || v < 0 || (v == 0 && !rule.zero_allowed))
+      throw InvalidArgument(std::string("physics: ") + rule.name +
+                            (rule.zero_allowed ? " must be finite and not negative"
+                                               : " must be positive and finite"));
+  }
   if (p.max_contacts < 1) throw InvalidArgument("physics: the contact buffer needs room");
-  positive(p.kp_revolute, "kp for revolute joints");
-  positive(p.kp_prismatic, "kp for prismatic joints");
-  positive(p.max_displacement_mm, "the displacement limit");
-  positive(p.max_rotation_deg, "the rotation limit");
-  nonNegative(p.sliding_friction, "the sliding friction");
-  nonNegative(p.torsional_friction, "the torsional friction");
-  nonNegative(p.squeeze_rad, "the squeeze");
-  nonNegative(p.squeeze_mm, "the squeeze");
-  nonNegative(p.drive_seconds, "the drive time");
-  nonNegative(p.push_seconds, "the push time");
-  nonNegative(p.push_acceleration, "the push acceleration");
-  nonNegative(p.max_penetration_mm, "the penetration limit");
   if (p.directions.empty()) throw InvalidArgument("physics: no push direction");
   for (const auto& d : p.directions)
     if (!d.allFinite() || d.norm() < 1e-9)

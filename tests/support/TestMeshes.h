@@ -2,7 +2,10 @@
 
 #include <Eigen/Core>
 
+#include <string>
+
 #include "core/geometry/TriangleMesh.h"
+#include "core/io/MeshWriter.h"
 
 namespace evograsp::test {
 
@@ -24,6 +27,11 @@ inline TriangleMesh boxMesh(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi
 // The same box centred at the origin.
 inline TriangleMesh boxMesh(const Eigen::Vector3d& size) {
   return boxMesh(-0.5 * size, 0.5 * size);
+}
+
+// That box as OFF text, for tests that load it from a file as a user's object would be.
+inline std::string boxOff(const Eigen::Vector3d& size) {
+  return io::offText(boxMesh(size));
 }
 
 }  // namespace evograsp::test

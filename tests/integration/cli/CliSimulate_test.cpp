@@ -6,15 +6,15 @@
 #include <nlohmann/json.hpp>
 
 #include "support/TempDir.h"
+#include "support/TestMeshes.h"
 #include "support/TestMjcf.h"
 #include "support/TestPaths.h"
 
 namespace evograsp {
 namespace {
 
-const char* const kCubeOff =
-    "OFF\n8 6 0\n-25 -25 -25\n25 -25 -25\n25 25 -25\n-25 25 -25\n-25 -25 25\n25 -25 25\n"
-    "25 25 25\n-25 25 25\n4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 2 3 7 6\n4 1 2 6 5\n4 0 4 7 3\n";
+// A 50 mm cube as a bare mesh.
+const std::string kCubeOff = test::boxOff(Eigen::Vector3d::Constant(50));
 
 TEST(CliSimulate, PlanAndSimulateGiveTheSameVerdicts) {
   const test::TempDir dir;

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "support/TempDir.h"
+#include "support/TestMeshes.h"
 #include "support/TestMjcf.h"
 #include "support/TestPaths.h"
 #include "support/TestUrdf.h"
@@ -42,29 +43,10 @@ TEST(CliUrdfHand, PlansTheGripperOnABoxToForceClosure) {
   EXPECT_GE(force_closure, 1) << plan.err;
 }
 
-// A 50 mm cube as a bare mesh, written here.
-const char* const kCubeOff = R"(OFF
-8 6 0
--25 -25 -25
-25 -25 -25
-25 25 -25
--25 25 -25
--25 -25 25
-25 -25 25
-25 25 25
--25 25 25
-4 0 3 2 1
-4 4 5 6 7
-4 0 1 5 4
-4 2 3 7 6
-4 1 2 6 5
-4 0 4 7 3
-)";
-
 int forceClosureGraspsOnACube(const std::string& name, const std::string& text) {
   const test::TempDir dir;
   const auto hand = dir.write(name, text);
-  const auto cube = dir.write("cube.off", kCubeOff);
+  const auto cube = dir.write("cube.off", test::boxOff(Eigen::Vector3d::Constant(50)));
   const auto plan = test::runCommand(test::cliPath().string() + " plan --hand " + hand.string() +
                                      " --object " + cube.string() +
                                      " --contacts auto --seed 2 --chains 8 --chain-steps 1500"

@@ -6,28 +6,22 @@
 
 #include <gtest/gtest.h>
 
-#include <sstream>
-
 #include "core/Errors.h"
 #include "core/io/HandLoader.h"
+#include "core/io/MeshWriter.h"
 #include "core/io/ObjectLoader.h"
 #include "support/TempDir.h"
+#include "support/TestMeshes.h"
 #include "support/TestUrdf.h"
 
 namespace evograsp {
 namespace {
 
-// A closed box of `size` mm centred on the origin, as OFF.
-std::string boxOff(const Eigen::Vector3d& size, bool drop_a_face = false) {
-  const Eigen::Vector3d h = size / 2;
-  std::ostringstream out;
-  out << "OFF\n8 " << (drop_a_face ? 5 : 6) << " 0\n";
-  for (int i = 0; i < 8; ++i)
-    out << (i & 1 ? h.x() : -h.x()) << " " << (i & 2 ? h.y() : -h.y()) << " "
-        << (i & 4 ? h.z() : -h.z()) << "\n";
-  out << "4 0 2 3 1\n4 4 5 7 6\n4 0 1 5 4\n4 2 6 7 3\n4 1 3 7 5\n";
-  if (!drop_a_face) out << "4 0 4 6 2\n";
-  return out.str();
+// A 40 × 30 × 30 mm box centred on the origin, as OFF; open when one face is dropped.
+std::string boxText(bool drop_a_face) {
+  TriangleMesh box = test::boxMesh(Eigen::Vector3d(40, 30, 30));
+  if (drop_a_face) box.triangles.resize(box.triangles.size() - 2);
+  return io::offText(box);
 }
 
 class Physics : public ::testing::Test {
@@ -36,8 +30,7 @@ class Physics : public ::testing::Test {
     return io::loadHand(dir.write("gripper.urdf", test::kParallelGripperUrdf));
   }
   ObjectModel box(bool drop_a_face = false) const {
-    return io::loadObject(
-        dir.write(drop_a_face ? "open.off" : "box.off", boxOff({40, 30, 30}, drop_a_face)));
+    return io::loadObject(dir.write(drop_a_face ? "open.off" : "box.off", boxText(drop_a_face)));
   }
   // The palm 50 mm below the box's centre, so that the fingers (z 10 to 90 mm) reach across it.
   static Eigen::Isometry3d handPose() {

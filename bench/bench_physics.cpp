@@ -25,10 +25,18 @@ Eigen::Isometry3d pose(const Eigen::Vector3d& t_mm, const Eigen::Quaterniond& q)
   return X;
 }
 
+// Argument: 1 runs every push in full (settle_seconds = 0), 0 lets a push end once the object is at
+// rest: the pair is one paired comparison.
+PhysicsParameters parametersFor(const benchmark::State& state) {
+  PhysicsParameters p;
+  if (state.range(0) == 1) p.settle_seconds = 0;
+  return p;
+}
+
 void BarrettGlass(benchmark::State& state) {
   const fs::path resources = EVOGRASP_BENCH_RESOURCE_DIR;
   const PhysicsScene scene(io::loadHand(resources / "hands/barrett/barrett.xml"),
-                           io::loadObject(resources / "objects/glass.xml"), PhysicsParameters{});
+                           io::loadObject(resources / "objects/glass.xml"), parametersFor(state));
   const Eigen::Isometry3d X_OH =
       pose({30.574823915410523, -6.555298553644163, -37.573894578082474},
            {0.42811078578843115, 0.5030003106727988, -0.48258281267183945, -0.5751744704595436});
@@ -50,7 +58,7 @@ void GripperBox(benchmark::State& state) {
   std::ofstream(dir / "gripper.urdf") << test::kParallelGripperUrdf;
   std::ofstream(dir / "box.off") << test::boxOff(Eigen::Vector3d(40, 30, 30));
   const PhysicsScene scene(io::loadHand(dir / "gripper.urdf"), io::loadObject(dir / "box.off"),
-                           PhysicsParameters{});
+                           parametersFor(state));
   fs::remove_all(dir);
   const Eigen::Isometry3d X_OH = pose({0, 0, -50}, Eigen::Quaterniond::Identity());
   const Eigen::VectorXd open = Eigen::VectorXd::Constant(1, 30.0);
@@ -60,8 +68,8 @@ void GripperBox(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
-BENCHMARK(BarrettGlass)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(5.0);
-BENCHMARK(GripperBox)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
+BENCHMARK(BarrettGlass)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(5.0);
+BENCHMARK(GripperBox)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
 
 }  // namespace
 }  // namespace evograsp

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/energy/ContactMode.h"
+#include "core/physics/PhysicsBatch.h"
 #include "core/planners/Planning.h"
 
 namespace evograsp::cli {
@@ -26,15 +27,16 @@ void fillFromResult(const PlanResult& result, RunRow& row) {
 
 // Each final grasp in the physics check, started at its closed posture.
 void simulateFinalGrasps(const PlanResult& result, const GraspProblem& problem,
-                         const PhysicsParameters& physics, RunRow& row) {
+                         const PhysicsParameters& physics, int threads, RunRow& row) {
   try {
     const PhysicsScene scene(problem.hand(), problem.object(), physics);
+    ThreadPool pool(threads);
+    const std::vector<PhysicsResult> results = simulateGrasps(scene, physicsGrasps(result), pool);
     int held = 0;
-    for (const RankedFinalGrasp& g : result.final_grasps) {
-      const ExecutedGrasp& e = g.grasp.grasp;
-      const bool ok = scene.simulate(e.X_OH, e.dofs, e.dofs, &e.joint_values).held;
-      held += ok;
-      row.physics_force_closure_held += ok && g.grasp.quality.force_closure;
+    for (std::size_t i = 0; i < results.size(); ++i) {
+      held += results[i].held;
+      row.physics_force_closure_held +=
+          results[i].held && result.final_grasps[i].grasp.quality.force_closure;
     }
     row.physics_held = held;
   } catch (const std::exception& e) {
@@ -63,7 +65,7 @@ RunRow runComparisonRun(const RunSpec& spec, const SharedProblems::Loaded& pair,
     const PlanResult result = plan(*pair.problem, *pair.space, request, &times, &stop);
     fillFromResult(result, row);
     if (physics && result.stop_reason != StopReason::StopRequested)
-      simulateFinalGrasps(result, *pair.problem, *physics, row);
+      simulateFinalGrasps(result, *pair.problem, *physics, request.threads, row);
     row.time_curve = times.take();
     // The seconds curve ends where the search did, holding its final best.
     if (row.best_energy)

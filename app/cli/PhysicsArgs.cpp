@@ -26,6 +26,7 @@ const NumberOption kNumbers[] = {
     {"max-penetration-mm", &PhysicsParameters::max_penetration_mm},
     {"timestep", &PhysicsParameters::timestep},
     {"contact-patch-mm", &PhysicsParameters::contact_patch_mm},
+    {"settle-seconds", &PhysicsParameters::settle_seconds},
 };
 
 }  // namespace
@@ -80,7 +81,8 @@ nlohmann::json physicsResultJson(const PhysicsResult& r) {
     directions.push_back({{"force", {d.force_n.x(), d.force_n.y(), d.force_n.z()}},
                           {"displacement_mm", d.displacement_mm},
                           {"rotation_deg", d.rotation_deg},
-                          {"held", d.held}});
+                          {"held", d.held},
+                          {"seconds", d.seconds}});
   return {{"held", r.held},           {"failure", r.failure},
           {"directions", directions}, {"penetration_mm", r.penetration_mm},
           {"seconds", r.seconds},     {"warnings", r.warnings}};

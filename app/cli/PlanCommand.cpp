@@ -8,6 +8,7 @@
 #include "app/cli/PlanArgs.h"
 #include "app/cli/ProblemArgs.h"
 #include "core/Errors.h"
+#include "core/physics/PhysicsBatch.h"
 #include "core/planners/PlanJson.h"
 #include "core/planners/Planning.h"
 
@@ -37,15 +38,15 @@ namespace {
 
 // --simulate: each final grasp's physics check, started at its closed posture, as "physics".
 void simulateFinalGrasps(const GraspProblem& problem, const PlanResult& result,
-                         const PhysicsParameters& parameters, nlohmann::json& out) {
+                         const PhysicsParameters& parameters, int threads, nlohmann::json& out) {
   const PhysicsScene scene(problem.hand(), problem.object(), parameters);
   for (const std::string& w : scene.warnings()) std::cerr << "warning: " << w << "\n";
+  ThreadPool pool(threads);
+  const std::vector<PhysicsResult> results = simulateGrasps(scene, physicsGrasps(result), pool);
   int held = 0;
-  for (std::size_t i = 0; i < result.final_grasps.size(); ++i) {
-    const ExecutedGrasp& g = result.final_grasps[i].grasp.grasp;
-    const PhysicsResult r = scene.simulate(g.X_OH, g.dofs, g.dofs, &g.joint_values);
-    held += r.held;
-    out["final_grasps"][i]["physics"] = physicsResultJson(r);
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    held += results[i].held;
+    out["final_grasps"][i]["physics"] = physicsResultJson(results[i]);
   }
   out["physics_parameters"] = physicsParametersJson(parameters);
   std::cerr << "physics: " << held << " of " << result.final_grasps.size()
@@ -70,7 +71,7 @@ nlohmann::json runPlan(const CommandLine& args) {
   std::cerr << "planning with " << r.planner << " (seed " << r.seed << ")\n";
   const PlanResult result = plan(*problem, space, r, &progress);
   nlohmann::json out = planResultJson(result, r, *problem, space);
-  if (physics) simulateFinalGrasps(*problem, result, *physics, out);
+  if (physics) simulateFinalGrasps(*problem, result, *physics, r.threads, out);
   int closures = 0;
   for (const RankedFinalGrasp& g : result.final_grasps) closures += g.grasp.quality.force_closure;
   std::cerr << "done: " << result.evaluations << " evaluations in " << result.seconds << " s, best "

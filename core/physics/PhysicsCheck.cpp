@@ -1,5 +1,6 @@
 #include "core/physics/PhysicsCheck.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -13,6 +14,9 @@ namespace evograsp {
 namespace {
 
 using DataPtr = std::unique_ptr<mjData, decltype(&mj_deleteData)>;
+
+// How often a push looks whether the object has passed a limit.
+constexpr int kPushCheckSteps = 10;
 
 const char* const kWarningNames[mjNWARNING] = {
     "near-singular inertia",
@@ -43,22 +47,6 @@ void setTargets(const PhysicsSceneModel& s, const Eigen::VectorXd& dofs, mjData&
           joint.dof_scale * dofs[joint.dof] * joint.unit;
 }
 
-void run(const mjModel& m, mjData& d, double seconds) {
-  const auto steps = static_cast<long>(std::ceil(seconds / m.opt.timestep));
-  for (long i = 0; i < steps; ++i) mj_step(&m, &d);
-}
-
-// Targets moved linearly from `from` to `to` over `seconds`.
-void drive(const PhysicsSceneModel& s, mjData& d, const Eigen::VectorXd& from,
-           const Eigen::VectorXd& to, double seconds) {
-  const mjModel& m = *s.mj;
-  const auto steps = std::max(1L, static_cast<long>(std::ceil(seconds / m.opt.timestep)));
-  for (long i = 1; i <= steps; ++i) {
-    setTargets(s, from + (to - from) * (static_cast<double>(i) / static_cast<double>(steps)), d);
-    mj_step(&m, &d);
-  }
-}
-
 Eigen::Vector3d objectPosition(const PhysicsSceneModel& s, const mjData& d) {
   const mjtNum* p = d.xpos + 3 * s.object_body;
   return Eigen::Vector3d(p[0], p[1], p[2]) * 1000.0;
@@ -69,19 +57,119 @@ Eigen::Quaterniond objectRotation(const PhysicsSceneModel& s, const mjData& d) {
   return Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized();
 }
 
+// Steps one test, telling its hooks: each step may record a frame, and a stop ends the test.
+class Stepper {
+ public:
+  Stepper(const PhysicsSceneModel& s, const PhysicsHooks& hooks) : s_(s), hooks_(hooks) {}
+
+  void beginPhase(PhysicsFrame::Phase phase, int direction = -1) {
+    phase_ = phase;
+    direction_ = direction;
+    steps_ = 0;
+  }
+  // False once the test is stopped: the caller ends the test.
+  bool step(mjData& d) {
+    if (hooks_.stop && hooks_.stop->stopRequested()) return false;
+    if (hooks_.record && steps_ % framePeriod() == 0) hooks_.record(frame(d));
+    mj_step(s_.mj.get(), &d);
+    ++steps_;
+    return true;
+  }
+  bool stopped() const { return hooks_.stop && hooks_.stop->stopRequested(); }
+
+ private:
+  long framePeriod() const {
+    return std::max(1L, std::lround(hooks_.frame_seconds / s_.mj->opt.timestep));
+  }
+  PhysicsFrame frame(const mjData& d) const {
+    PhysicsFrame f;
+    f.phase = phase_;
+    f.direction = direction_;
+    f.seconds = static_cast<double>(steps_) * s_.mj->opt.timestep;
+    Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity(), X_WH = Eigen::Isometry3d::Identity();
+    X_WO.linear() = objectRotation(s_, d).toRotationMatrix();
+    X_WO.translation() = objectPosition(s_, d);
+    const mjtNum* q = d.mocap_quat + 4 * s_.palm_mocap;
+    X_WH.linear() = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
+    const mjtNum* t = d.mocap_pos + 3 * s_.palm_mocap;
+    X_WH.translation() = 1000.0 * Eigen::Vector3d(t[0], t[1], t[2]);
+    f.X_OH = X_WO.inverse() * X_WH;
+    f.joint_values.resize(static_cast<Eigen::Index>(s_.joints.size()));
+    for (std::size_t j = 0; j < s_.joints.size(); ++j)
+      f.joint_values[static_cast<Eigen::Index>(j)] =
+          d.qpos[s_.joints[j].qpos] / (s_.joints[j].axis_sign * s_.joints[j].unit);
+    return f;
+  }
+
+  const PhysicsSceneModel& s_;
+  const PhysicsHooks& hooks_;
+  PhysicsFrame::Phase phase_ = PhysicsFrame::Phase::Close;
+  int direction_ = -1;
+  long steps_ = 0;
+};
+
+bool run(const mjModel& m, mjData& d, double seconds, Stepper& stepper) {
+  const auto steps = static_cast<long>(std::ceil(seconds / m.opt.timestep));
+  for (long i = 0; i < steps; ++i)
+    if (!stepper.step(d)) return false;
+  return true;
+}
+
+// Targets moved linearly from `from` to `to` over `seconds`.
+bool drive(const PhysicsSceneModel& s, mjData& d, const Eigen::VectorXd& from,
+           const Eigen::VectorXd& to, double seconds, Stepper& stepper) {
+  const mjModel& m = *s.mj;
+  const auto steps = std::max(1L, static_cast<long>(std::ceil(seconds / m.opt.timestep)));
+  for (long i = 1; i <= steps; ++i) {
+    setTargets(s, from + (to - from) * (static_cast<double>(i) / static_cast<double>(steps)), d);
+    if (!stepper.step(d)) return false;
+  }
+  return true;
+}
+
+// The object's linear (mm/s) and angular (°/s) speed.
+std::pair<double, double> objectSpeed(const PhysicsSceneModel& s, const mjModel& m,
+                                      const mjData& d) {
+  const mjtNum* v = d.qvel + m.jnt_dofadr[m.body_jntadr[s.object_body]];
+  return {1000.0 * mju_norm3(v), 180.0 / M_PI * mju_norm3(v + 3)};
+}
+
 PushResult push(const PhysicsSceneModel& s, const mjData& squeezed, mjData& d,
-                const Eigen::Vector3d& direction) {
+                const Eigen::Vector3d& direction, Stepper& stepper) {
   const PhysicsParameters& p = s.parameters;
-  mj_copyData(&d, s.mj.get(), &squeezed);
+  const mjModel& m = *s.mj;
+  mj_copyData(&d, &m, &squeezed);
   PushResult r;
   r.force_n = direction.normalized() * p.push_acceleration * p.object_mass_kg;
   for (int k = 0; k < 3; ++k) d.xfrc_applied[6 * s.object_body + k] = r.force_n[k];
   const Eigen::Vector3d p0 = objectPosition(s, d);
   const Eigen::Quaterniond q0 = objectRotation(s, d);
-  run(*s.mj, d, p.push_seconds);
-  r.displacement_mm = (objectPosition(s, d) - p0).norm();
-  r.rotation_deg = q0.angularDistance(objectRotation(s, d)) * 180.0 / M_PI;
-  r.held = r.displacement_mm < p.max_displacement_mm && r.rotation_deg < p.max_rotation_deg;
+  const auto steps = static_cast<long>(std::ceil(p.push_seconds / m.opt.timestep));
+  double at_rest_since = -1.0;
+  for (long i = 1; i <= steps; ++i) {
+    if (!stepper.step(d)) {
+      r.held = false;
+      break;
+    }
+    if (i % kPushCheckSteps != 0 && i != steps) continue;
+    r.seconds = static_cast<double>(i) * m.opt.timestep;
+    r.displacement_mm = (objectPosition(s, d) - p0).norm();
+    r.rotation_deg = q0.angularDistance(objectRotation(s, d)) * 180.0 / M_PI;
+    r.held = r.displacement_mm < p.max_displacement_mm && r.rotation_deg < p.max_rotation_deg;
+    // Past a limit the object is lost: nothing in the test pushes it back.
+    if (!r.held) break;
+    const auto [speed, spin] = objectSpeed(s, m, d);
+    const double left = p.push_seconds - r.seconds;
+    const bool at_rest = speed * left < 0.1 * (p.max_displacement_mm - r.displacement_mm) &&
+                         spin * left < 0.1 * (p.max_rotation_deg - r.rotation_deg);
+    if (!at_rest || p.settle_seconds <= 0) {
+      at_rest_since = -1.0;
+    } else if (at_rest_since < 0) {
+      at_rest_since = r.seconds;
+    } else if (r.seconds - at_rest_since >= p.settle_seconds) {
+      break;
+    }
+  }
   return r;
 }
 
@@ -119,7 +207,8 @@ const std::vector<std::string>& PhysicsScene::warnings() const {
 PhysicsResult PhysicsScene::simulate(const Eigen::Isometry3d& X_OH,
                                      const Eigen::VectorXd& start_dofs,
                                      const Eigen::VectorXd& grasp_dofs,
-                                     const Eigen::VectorXd* start_joints) const {
+                                     const Eigen::VectorXd* start_joints,
+                                     const PhysicsHooks& hooks) const {
   const auto start_time = std::chrono::steady_clock::now();
   const PhysicsSceneModel& s = *model_;
   const PhysicsParameters& p = s.parameters;
@@ -160,20 +249,31 @@ PhysicsResult PhysicsScene::simulate(const Eigen::Isometry3d& X_OH,
   } else {
     const Eigen::VectorXd squeeze =
         grasp_dofs + Eigen::Map<const Eigen::VectorXd>(s.squeeze.data(), s.dof_count);
-    drive(s, *d, start_dofs, grasp_dofs, p.drive_seconds);
-    drive(s, *d, grasp_dofs, squeeze, p.drive_seconds);
-    run(m, *d, p.drive_seconds);  // settle at the squeeze
+    Stepper stepper(s, hooks);
+    stepper.beginPhase(PhysicsFrame::Phase::Close);
+    bool going = drive(s, *d, start_dofs, grasp_dofs, p.drive_seconds, stepper);
+    stepper.beginPhase(PhysicsFrame::Phase::Squeeze);
+    going = going && drive(s, *d, grasp_dofs, squeeze, p.drive_seconds, stepper);
+    stepper.beginPhase(PhysicsFrame::Phase::Settle);
+    going = going && run(m, *d, p.drive_seconds, stepper);
     mj_copyData(squeezed.get(), &m, d.get());
-    result.held = true;
-    for (const Eigen::Vector3d& direction : p.directions) {
-      result.directions.push_back(push(s, *squeezed, *d, direction));
+    result.held = going;
+    for (std::size_t i = 0; going && i < p.directions.size(); ++i) {
+      stepper.beginPhase(PhysicsFrame::Phase::Push, static_cast<int>(i));
+      result.directions.push_back(push(s, *squeezed, *d, p.directions[i], stepper));
       result.held = result.held && result.directions.back().held;
       collectWarnings(*d, squeezed.get(), result.warnings, unstable);
+      going = !stepper.stopped();
     }
-    if (!result.held) result.failure = "the object slipped";
+    if (stepper.stopped()) {
+      result.held = false;
+      result.failure = "stopped";
+    } else if (!result.held) {
+      result.failure = "the object slipped";
+    }
   }
   collectWarnings(result.directions.empty() ? *d : *squeezed, nullptr, result.warnings, unstable);
-  if (unstable) {
+  if (unstable && result.failure != "stopped") {
     result.held = false;
     result.failure = "the simulation went unstable";
   }

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -8,6 +9,7 @@
 #include "core/model/HandModel.h"
 #include "core/model/Material.h"
 #include "core/model/ObjectModel.h"
+#include "core/planners/PlanTypes.h"
 
 namespace evograsp {
 
@@ -31,7 +33,11 @@ struct PhysicsParameters {
   double max_penetration_mm = 10.0;
   double timestep = 0.004;         // s
   double contact_patch_mm = 16.0;  // the radius of the patches a link touches with
-  int max_contacts = 300;          // MuJoCo's contact buffer; a full buffer is reported
+  // A push ends early once the object has come to rest under it: when, for this long, it moves
+  // too slowly for the time left to carry it a tenth of the way to a limit. 0 runs every push in
+  // full.
+  double settle_seconds = 0.2;
+  int max_contacts = 300;  // MuJoCo's contact buffer; a full buffer is reported
   // Unit directions of the pushes, in the object frame; default ±x, ±y, ±z.
   std::vector<Eigen::Vector3d> directions = {Eigen::Vector3d::UnitX(), -Eigen::Vector3d::UnitX(),
                                              Eigen::Vector3d::UnitY(), -Eigen::Vector3d::UnitY(),
@@ -43,6 +49,7 @@ struct PushResult {
   double displacement_mm = 0.0;
   double rotation_deg = 0.0;
   bool held = false;
+  double seconds = 0.0;  // simulated: less than the push time when it settled or passed a limit
 };
 
 struct PhysicsResult {
@@ -52,6 +59,23 @@ struct PhysicsResult {
   double penetration_mm = 0.0;        // deepest hand–object penetration at the start
   std::vector<std::string> warnings;  // MuJoCo's (instability, buffer overflow) and the scene's
   double seconds = 0.0;               // wall time
+};
+
+// One moment of a test, for playing it back: the hand where it is relative to the object.
+struct PhysicsFrame {
+  enum class Phase { Close, Squeeze, Settle, Push };
+  Phase phase = Phase::Close;
+  int direction = -1;  // the push, an index into PhysicsParameters::directions; -1 before them
+  double seconds = 0;  // simulated, from the start of the phase (of the push)
+  Eigen::Isometry3d X_OH = Eigen::Isometry3d::Identity();
+  Eigen::VectorXd joint_values;  // the hand's joints (mm, rad)
+};
+
+// What a caller may add to a test: a stop, and a recording of it.
+struct PhysicsHooks {
+  const StopToken* stop = nullptr;  // a test that is stopped is not held: failure "stopped"
+  std::function<void(const PhysicsFrame&)> record;  // every frame_seconds of simulated time
+  double frame_seconds = 0.02;
 };
 
 // A hand and an object compiled once into a MuJoCo model: the palm a mocap body placed at each
@@ -75,7 +99,8 @@ class PhysicsScene {
   // joints stopped apart from their DOF); the couplings then pull them back as the hand closes.
   PhysicsResult simulate(const Eigen::Isometry3d& X_OH, const Eigen::VectorXd& start_dofs,
                          const Eigen::VectorXd& grasp_dofs,
-                         const Eigen::VectorXd* start_joints = nullptr) const;
+                         const Eigen::VectorXd* start_joints = nullptr,
+                         const PhysicsHooks& hooks = {}) const;
 
   const PhysicsParameters& parameters() const;
   // What applies to every grasp in this scene (e.g. a non-convex object's hull).

@@ -54,6 +54,7 @@ const NumberRule kNumberRules[] = {
     {&PhysicsParameters::push_seconds, "the push time", true},
     {&PhysicsParameters::push_acceleration, "the push acceleration", true},
     {&PhysicsParameters::max_penetration_mm, "the penetration limit", true},
+    {&PhysicsParameters::settle_seconds, "the settling time", true},
 };
 
 void checkParameters(const PhysicsParameters& p) {

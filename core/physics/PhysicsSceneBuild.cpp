@@ -19,16 +19,28 @@ std::ostringstream precise() {
   return out;
 }
 
-void checkObject(const ObjectModel& object) {
+// A mesh with a few defective edges among many (GraspIt!'s glass has 6 of 4,200) still encloses
+// its volume: the divergence theorem's sum changes by about the small holes' share. More than
+// this share of defects and there is no volume to speak of.
+constexpr double kDefectiveEdgeShare = 0.01;
+
+// Why the object's mesh gives no mass and inertia, or a warning when it does only nearly.
+void checkObject(const ObjectModel& object, std::vector<std::string>& warnings) {
   const MeshTopologyReport topology = checkTopology(object.mesh);
-  if (!topology.watertight())
+  const std::size_t defects = topology.open_edges + topology.non_manifold_edges;
+  const double edges = 1.5 * static_cast<double>(object.mesh.triangleCount());
+  const std::string counts = std::to_string(topology.open_edges) + " open, " +
+                             std::to_string(topology.non_manifold_edges) +
+                             " non-manifold edges of " + std::to_string(std::lround(edges));
+  if (static_cast<double>(defects) > kDefectiveEdgeShare * edges)
     throw Error(object.source_file + ": object '" + object.name + "' is not a closed mesh (" +
-                std::to_string(topology.open_edges) + " open, " +
-                std::to_string(topology.non_manifold_edges) +
-                " non-manifold edges): the physics check needs its volume");
+                counts + "): the physics check needs its volume");
   if (!(signedVolume(object.mesh) > 1.0))
     throw Error(object.source_file + ": object '" + object.name +
                 "' has no volume (or faces inward): the physics check needs its inertia");
+  if (defects > 0)
+    warnings.push_back("object '" + object.name + "' is not quite closed (" + counts +
+                       "): its volume and inertia are those of the mesh as it is");
 }
 
 // Each number the protocol takes, and whether 0 is allowed for it.
@@ -181,7 +193,7 @@ void buildPhysicsModel(PhysicsSceneModel& scene, const HandModel& hand, const Ob
                        const FrictionTable& friction) {
   const PhysicsParameters& p = scene.parameters;
   checkParameters(p);
-  checkObject(object);
+  checkObject(object, scene.warnings);
   scene.dof_count = hand.dofCount();
   bool closes = false;
   for (const Dof& dof : hand.dofs) {

@@ -6,10 +6,15 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "core/Errors.h"
+#include "core/geometry/PrimitiveMeshes.h"
 #include "core/io/HandLoader.h"
 #include "core/io/MeshWriter.h"
 #include "core/io/ObjectLoader.h"
+#include "core/kinematics/HandState.h"
+#include "core/physics/PhysicsBatch.h"
 #include "support/TempDir.h"
 #include "support/TestMeshes.h"
 #include "support/TestUrdf.h"
@@ -100,6 +105,120 @@ TEST_F(Physics, TheSameInputGivesTheSameResult) {
   }
 }
 
+TEST_F(Physics, APushThatEndsAtRestGivesTheFullPushVerdict) {
+  const HandModel hand = gripper();
+  const ObjectModel object = box();
+  PhysicsParameters settled;
+  settled.directions = {Eigen::Vector3d::UnitY(), Eigen::Vector3d(0, -1, 1),
+                        Eigen::Vector3d::UnitX(), -Eigen::Vector3d::UnitZ()};
+  PhysicsParameters full = settled;
+  full.settle_seconds = 0;
+  const double limit_n =
+      settled.sliding_friction * settled.kp_prismatic * settled.squeeze_mm * 1e-3;
+  int ended_early = 0;
+  for (const double strength : {0.3, 0.7, 3.0}) {
+    settled.push_acceleration = full.push_acceleration =
+        strength * limit_n / settled.object_mass_kg;
+    const PhysicsResult a =
+        PhysicsScene(hand, object, settled).simulate(handPose(), open(), touching());
+    const PhysicsResult b =
+        PhysicsScene(hand, object, full).simulate(handPose(), open(), touching());
+    ASSERT_EQ(a.directions.size(), b.directions.size());
+    EXPECT_EQ(a.held, b.held) << strength;
+    for (std::size_t i = 0; i < a.directions.size(); ++i) {
+      EXPECT_EQ(a.directions[i].held, b.directions[i].held) << strength << " push " << i;
+      EXPECT_LE(a.directions[i].seconds, settled.push_seconds + 1e-9);
+      // A held push that ended early had come to rest: the rest of it moves the object little.
+      if (a.directions[i].held && a.directions[i].seconds < settled.push_seconds) {
+        ++ended_early;
+        EXPECT_LT(b.directions[i].displacement_mm - a.directions[i].displacement_mm,
+                  0.1 * settled.max_displacement_mm);
+      }
+      // A failing push ends once past the limit, before the push time when it is far past.
+      if (!b.directions[i].held) {
+        EXPECT_FALSE(a.directions[i].held);
+      }
+      if (b.directions[i].held) {
+        EXPECT_NEAR(b.directions[i].seconds, full.push_seconds, 1e-9);
+      }
+    }
+  }
+  EXPECT_GT(ended_early, 0) << "no push ever came to rest";
+}
+
+TEST_F(Physics, HooksRecordTheTestAndStopIt) {
+  const HandModel hand = gripper();
+  const ObjectModel object = box();
+  PhysicsParameters p;
+  p.directions = {Eigen::Vector3d::UnitY(), -Eigen::Vector3d::UnitY()};
+  const PhysicsScene scene(hand, object, p);
+  std::vector<PhysicsFrame> frames;
+  PhysicsHooks hooks;
+  hooks.record = [&frames](const PhysicsFrame& f) { frames.push_back(f); };
+  const PhysicsResult r = scene.simulate(handPose(), open(), touching(), nullptr, hooks);
+  ASSERT_FALSE(frames.empty());
+  // The first frame is the start: the hand at the grasp pose, open, the object not moved yet.
+  EXPECT_TRUE(frames.front().X_OH.isApprox(handPose(), 1e-9));
+  EXPECT_EQ(frames.front().phase, PhysicsFrame::Phase::Close);
+  Eigen::VectorXd start(hand.jointCount());
+  computeJointValues(hand, open(), start);
+  EXPECT_TRUE(frames.front().joint_values.isApprox(start, 1e-9));
+  // Phases in order, each push once; a frame every 0.02 s of simulated time.
+  double simulated = 3 * p.drive_seconds;
+  for (const PushResult& d : r.directions) simulated += d.seconds;
+  EXPECT_NEAR(static_cast<double>(frames.size()), simulated / hooks.frame_seconds, 8.0);
+  for (std::size_t i = 1; i < frames.size(); ++i) {
+    EXPECT_GE(frames[i].phase, frames[i - 1].phase);
+    EXPECT_GE(frames[i].direction, frames[i - 1].direction);
+  }
+  EXPECT_EQ(frames.back().phase, PhysicsFrame::Phase::Push);
+  EXPECT_EQ(frames.back().direction, 1);
+  // Squeezed, the fingers have closed onto the box: 40 mm apart at the faces, not 30.
+  EXPECT_GT(frames.back().joint_values[0], 39.0);
+  StopToken stop;
+  stop.requestStop();
+  hooks.stop = &stop;
+  const PhysicsResult stopped = scene.simulate(handPose(), open(), touching(), nullptr, hooks);
+  EXPECT_FALSE(stopped.held);
+  EXPECT_EQ(stopped.failure, "stopped");
+}
+
+TEST_F(Physics, GraspsOnManyThreadsGiveTheOneThreadResults) {
+  const HandModel hand = gripper();
+  const ObjectModel object = box();
+  PhysicsParameters p;
+  p.directions = {Eigen::Vector3d::UnitY(), Eigen::Vector3d(1, 0, 1)};
+  const PhysicsScene scene(hand, object, p);
+  std::vector<PhysicsGrasp> grasps;
+  for (int i = 0; i < 5; ++i) {
+    Eigen::Isometry3d X = handPose();
+    X.rotate(Eigen::AngleAxisd(0.05 * i, Eigen::Vector3d::UnitX()));
+    grasps.push_back({X, open(), touching(), std::nullopt});
+  }
+  ThreadPool one(1), three(3);
+  std::vector<std::size_t> heard;
+  const auto a = simulateGrasps(scene, grasps, one);
+  const auto b =
+      simulateGrasps(scene, grasps, three, nullptr,
+                     [&heard](std::size_t i, const PhysicsResult&) { heard.push_back(i); });
+  ASSERT_EQ(a.size(), grasps.size());
+  ASSERT_EQ(b.size(), grasps.size());
+  std::sort(heard.begin(), heard.end());
+  EXPECT_EQ(heard, (std::vector<std::size_t>{0, 1, 2, 3, 4}));
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].held, b[i].held);
+    ASSERT_EQ(a[i].directions.size(), b[i].directions.size());
+    for (std::size_t k = 0; k < a[i].directions.size(); ++k)
+      EXPECT_EQ(a[i].directions[k].displacement_mm, b[i].directions[k].displacement_mm);
+  }
+  StopToken stop;
+  stop.requestStop();
+  for (const PhysicsResult& r : simulateGrasps(scene, grasps, three, &stop)) {
+    EXPECT_FALSE(r.held);
+    EXPECT_EQ(r.failure, "not run");
+  }
+}
+
 TEST_F(Physics, BadInputGetsClearErrors) {
   const HandModel hand = gripper();
   const ObjectModel object = box();
@@ -114,6 +233,14 @@ TEST_F(Physics, BadInputGetsClearErrors) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("not a closed mesh"), std::string::npos) << e.what();
   }
+  // One triangle missing among a sphere's many: nearly closed, simulated with a warning.
+  TriangleMesh sphere = spherePrimitive(18.0, 32);
+  sphere.triangles.pop_back();
+  const ObjectModel holed = io::loadObject(dir.write("holed.off", io::offText(sphere)));
+  const PhysicsScene nearly(hand, holed, PhysicsParameters{});
+  ASSERT_EQ(nearly.warnings().size(), 1u);
+  EXPECT_NE(nearly.warnings()[0].find("not quite closed (3 open"), std::string::npos)
+      << nearly.warnings()[0];
   HandModel still = hand;
   still.dofs[0].default_velocity = 0.0;
   try {

@@ -11,6 +11,8 @@ add_library(evograsp_ui STATIC
   MainWindow.cpp
   ModelChooser.cpp
   PerformanceChart.cpp
+  PhysicsPlayback.cpp
+  PhysicsTestRunner.cpp
   PlanProgressText.cpp
   PlanRunner.cpp
   PlannerDialog.cpp

@@ -42,6 +42,7 @@
 #include "ui/EigengraspDialog.h"
 #include "ui/LiveFinalGrasps.h"
 #include "ui/ModelChooser.h"
+#include "ui/PhysicsPlayback.h"
 #include "ui/PlanProgressText.h"
 #include "ui/PlannerDialog.h"
 #include "ui/ProblemLoader.h"
@@ -283,6 +284,8 @@ void MainWindow::buildMenus() {
   quality_action_->setCheckable(true);
   connect(quality_action_, &QAction::toggled, quality_, &QWidget::setVisible);
   quality_action_->setChecked(true);
+  physics_ = new PhysicsPlayback(*this);
+  grasp->addAction(physics_->action());
   for (QAction* a : {auto_grasp_, quality_action_}) {
     a->setEnabled(grasp_actions_ != nullptr);
     if (!grasp_actions_) a->setToolTip(tr(kNeedsFinalGrasp));
@@ -488,6 +491,7 @@ void MainWindow::placeHand(const Eigen::Isometry3d& X_OH, const Eigen::VectorXd&
                            ? evaluateJoints(*problem_, X_OH_, dofs_, *joint_values, *scratch_)
                            : evaluatePose(*problem_, X_OH_, dofs_, *scratch_);
   const auto& X_HL = scratch_->hand.X_HL;  // filled by the evaluation's forward kinematics
+  joints_ = scratch_->hand.joint_values;
   scene_->setHand(X_OH_, X_HL);
   scene_->setVirtualContactsFromHand(X_OH_, X_HL);
   colliding_ = !e.legal;

@@ -36,6 +36,7 @@ namespace evograsp::ui {
 class EigengraspDialog;
 class PlannerDialog;
 class LiveFinalGrasps;
+class PhysicsPlayback;
 class ProblemLoader;
 struct PlanProgress;
 
@@ -93,6 +94,11 @@ class MainWindow final : public QMainWindow {
                      const Eigen::VectorXd& joint_values);
   const Eigen::Isometry3d& handPose() const { return X_OH_; }
   const Eigen::VectorXd& handDofs() const { return dofs_; }
+  // The hand's joints as shown: a closed grasp's own, or those its DOFs give.
+  const Eigen::VectorXd& handJoints() const { return joints_; }
+  // A line under the models' names in the view's label, until the next placement's.
+  void showNote(const QString& note) { updateLabel(note); }
+  void reportError(const QString& title, const QString& message) { report(title, message); }
   bool handColliding() const { return colliding_; }
 
   render::GraspScene* scene() const { return scene_.get(); }
@@ -106,6 +112,7 @@ class MainWindow final : public QMainWindow {
   QLabel* qualityLabel() const { return quality_; }
   QAction* autoGraspAction() const { return auto_grasp_; }
   QAction* qualityAction() const { return quality_action_; }
+  PhysicsPlayback* physicsPlayback() const { return physics_; }
 
  signals:
   void problemReady();
@@ -167,7 +174,7 @@ class MainWindow final : public QMainWindow {
   std::unique_ptr<render::GraspScene> scene_;
   QString hand_spec_, object_spec_;
   Eigen::Isometry3d X_OH_ = Eigen::Isometry3d::Identity();
-  Eigen::VectorXd dofs_;
+  Eigen::VectorXd dofs_, joints_;
   bool colliding_ = false;
 
   SoQtExaminerViewer* viewer_ = nullptr;
@@ -189,6 +196,7 @@ class MainWindow final : public QMainWindow {
   QAction* move_hand_ = nullptr;
   QAction* auto_grasp_ = nullptr;
   QAction* quality_action_ = nullptr;
+  PhysicsPlayback* physics_ = nullptr;
   QLabel* quality_ = nullptr;
   QLabel* hand_status_ = nullptr;
   ProblemLoader* loader_ = nullptr;

@@ -17,6 +17,7 @@
 #include "render/GraspScene.h"
 #include "ui/CoreGraspActions.h"
 #include "ui/MainWindow.h"
+#include "ui/PhysicsPlayback.h"
 #include "ui/PlannerDialog.h"
 
 using namespace evograsp;
@@ -103,6 +104,55 @@ class FinalGraspGuiTest : public QObject {
     QVERIFY(g.quality.force_closure);
     QVERIFY(g.quality.epsilon > 0 && g.quality.volume > 0);
     QVERIFY(g.contacts.size() >= 3);
+  }
+
+  // A planned force-closure grasp of the built-in Barrett on the glass (bench_physics's): the test
+  // runs off the GUI thread, the view plays it back, and the label says held with its figures.
+  void testInPhysicsPlaysTheGraspBackAndMarksItHeld() {
+    Eigen::Isometry3d X_OH = Eigen::Isometry3d::Identity();
+    X_OH.linear() = Eigen::Quaterniond(0.42811078578843115, 0.5030003106727988,
+                                       -0.48258281267183945, -0.5751744704595436)
+                        .normalized()
+                        .toRotationMatrix();
+    X_OH.translation() =
+        Eigen::Vector3d(30.574823915410523, -6.555298553644163, -37.573894578082474);
+    Eigen::VectorXd dofs(4), joints(8);
+    dofs << 3.141592653589793, 1.848293993996436, 1.7306801978309507, 1.6920050108634608;
+    joints << 3.141592653589793, 1.8144715590092748, 0.6160979973827142, 3.141592653589793,
+        1.7249994322537265, 0.5768933987000903, 1.6920050108634608, 0.5640016697238187;
+    window_->setHandJoints(X_OH, dofs, joints);
+    QVERIFY(window_->handJoints().isApprox(joints, 1e-12));
+    PhysicsPlayback& physics = *window_->physicsPlayback();
+    QSignalSpy tested(&physics, &PhysicsPlayback::tested);
+    QSignalSpy played(&physics, &PhysicsPlayback::playedBack);
+    physics.action()->trigger();
+    QVERIFY(physics.testing());
+    QTRY_COMPARE_WITH_TIMEOUT(tested.count(), 1, 120000);
+    QVERIFY(tested.at(0).at(0).toBool());
+    QVERIFY(physics.playing());
+    // The playback moves the hand (relative to the object, which it pushes).
+    QTest::qWait(300);
+    const Eigen::Isometry3d during = window_->handPose();
+    QTRY_COMPARE_WITH_TIMEOUT(played.count(), 1, 60000);
+    QVERIFY(!during.isApprox(X_OH, 1e-12));
+    QVERIFY(window_->handPose().isApprox(X_OH, 1e-12));
+    QVERIFY(window_->handJoints().isApprox(joints, 1e-12));
+    const PhysicsResult& r = physics.lastResult();
+    QVERIFY(r.held);
+    QCOMPARE(r.directions.size(), std::size_t{6});
+    const QString label = QString::fromStdString(window_->scene()->label());
+    QVERIFY2(label.contains("held in physics: 6 pushes"), qPrintable(label));
+
+    // Triggered again while it runs, the action cancels the test: nothing is played back.
+    physics.action()->trigger();
+    QVERIFY(physics.testing());
+    physics.action()->trigger();
+    QTRY_COMPARE_WITH_TIMEOUT(tested.count(), 2, 60000);
+    QVERIFY(!tested.at(1).at(0).toBool());
+    QCOMPARE(physics.lastResult().failure, std::string("stopped"));
+    QCOMPARE(played.count(), 2);
+    QVERIFY(!physics.playing());
+    QVERIFY(window_->handPose().isApprox(X_OH, 1e-12));
   }
 
   void executeGraspOfAPlannedPreGraspShowsItsQuality() {

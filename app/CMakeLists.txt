@@ -14,7 +14,8 @@ target_link_libraries(evograsp-cli PRIVATE PkgConfig::OSMESA evograsp_render)
 set_target_properties(evograsp-cli PROPERTIES ENABLE_EXPORTS ON)
 
 # compare's default pairs: GraspIt!'s models beside the source tree (see ComparePairs.cpp).
-target_compile_definitions(evograsp-cli PRIVATE EVOGRASP_CLI_SHARED_DIR="${EVOGRASP_SHARED_DIR}")
+target_compile_definitions(evograsp-cli PRIVATE EVOGRASP_CLI_SHARED_DIR="${EVOGRASP_SHARED_DIR}"
+                           EVOGRASP_VERSION="${PROJECT_VERSION}")
 # compare's plots (Qt Charts, offscreen). Linked after OSMesa, which must stay first (above).
 # Without the Qt layer compare writes its tables and no plots.
 if(TARGET evograsp_plot)

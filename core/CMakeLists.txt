@@ -6,9 +6,9 @@ target_include_directories(evograsp_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/.."
 target_link_libraries(evograsp_core
   PUBLIC Eigen3::Eigen Threads::Threads nlohmann_json::nlohmann_json
   PRIVATE evograsp_warnings Coin::Coin assimp::assimp fcl Qhull::qhull_r tinyxml2::tinyxml2
-          ${urdfdom_LIBRARIES} mujoco::mujoco)
-# urdfdom's headers only reach io/Urdf*, its seam; MuJoCo's reach io/Mjcf* (and the physics
-# check).
+          ${urdfdom_LIBRARIES} mujoco::mujoco SQLite::SQLite3)
+# urdfdom's headers only reach io/Urdf*, its seam; SQLite's store/Sqlite; MuJoCo's io/Mjcf* (and
+# the physics check).
 target_include_directories(evograsp_core SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_compile_definitions(evograsp_core PRIVATE
   EVOGRASP_SOURCE_RESOURCE_DIR="${EVOGRASP_RESOURCE_DIR}")

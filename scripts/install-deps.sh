@@ -9,7 +9,7 @@ packages=(
   qtbase5-dev libqt5opengl5-dev libqt5charts5-dev libqt5svg5-dev
   libcoin-dev libsoqt520-dev
   libeigen3-dev libqhull-dev libassimp-dev libfcl-dev libosmesa6-dev
-  libtinyxml2-dev nlohmann-json3-dev zlib1g-dev liburdfdom-dev libmujoco-dev
+  libtinyxml2-dev nlohmann-json3-dev zlib1g-dev liburdfdom-dev libmujoco-dev libsqlite3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth
 )

@@ -26,7 +26,10 @@ CommandLine::CommandLine(int argc, char** argv) {
   if (i < argc && !isOption(argv[i])) command_ = argv[i++];
   for (; i < argc; ++i) {
     const std::string arg = argv[i];
-    if (!isOption(arg)) throw UsageError{"unexpected argument '" + arg + "'"};
+    if (!isOption(arg)) {
+      positionals_.push_back(arg);
+      continue;
+    }
     const std::string key = arg.substr(2);
     const auto eq = key.find('=');
     if (eq != std::string::npos) {
@@ -39,8 +42,10 @@ CommandLine::CommandLine(int argc, char** argv) {
   }
 }
 
-void CommandLine::accept(const std::set<std::string>& options,
-                         const std::set<std::string>& flags) const {
+void CommandLine::accept(const std::set<std::string>& options, const std::set<std::string>& flags,
+                         bool positionals) const {
+  if (!positionals && !positionals_.empty())
+    throw UsageError{"unexpected argument '" + positionals_.front() + "'"};
   for (const auto& [key, value] : values_) {
     if (options.count(key)) continue;
     if (flags.count(key)) throw UsageError{"--" + key + " takes no value (got '" + value + "')"};

@@ -21,8 +21,12 @@ class CommandLine {
 
   const std::string& command() const { return command_; }
 
-  // Declares what the command accepts; throws UsageError for anything else given.
-  void accept(const std::set<std::string>& options, const std::set<std::string>& flags = {}) const;
+  // Declares what the command accepts; throws UsageError for anything else given, and for any
+  // argument that is not an option unless `positionals` is true.
+  void accept(const std::set<std::string>& options, const std::set<std::string>& flags = {},
+              bool positionals = false) const;
+  // The arguments after the command that are neither options nor their values.
+  const std::vector<std::string>& positionals() const { return positionals_; }
 
   bool has(const std::string& option) const { return values_.count(option) > 0; }
   bool flag(const std::string& name) const { return flags_.count(name) > 0; }
@@ -42,6 +46,7 @@ class CommandLine {
   std::string command_;
   std::map<std::string, std::string> values_;
   std::set<std::string> flags_;
+  std::vector<std::string> positionals_;
 };
 
 }  // namespace evograsp::cli

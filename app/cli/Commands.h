@@ -16,5 +16,7 @@ nlohmann::json runRender(const CommandLine& args);
 nlohmann::json runCompare(const CommandLine& args);
 nlohmann::json runExportHand(const CommandLine& args);
 nlohmann::json runSimulate(const CommandLine& args);
+nlohmann::json runBatch(const CommandLine& args);
+nlohmann::json runDb(const CommandLine& args);
 
 }  // namespace evograsp::cli

@@ -68,19 +68,30 @@ const char* kUsage =
     "                                           write the hand as a new folder in that format\n"
     "  simulate --hand H --object O (--pose \"...\" --dofs \"...\" [--start-dofs \"...\"] | --plan "
     "FILE)\n"
-    "         [--mass-kg M] [--friction MU|graspit] [--push-acceleration A] [--push-seconds S] ...\n"
+    "         [--mass-kg M] [--friction MU|graspit] [--push-acceleration A] [--push-seconds S] "
+    "...\n"
     "                                           MuJoCo test: squeeze, push six ways, held or "
-    "not\n";
+    "not\n"
+    "  batch --hand H[,H2] --objects DIR|LIST --db grasps.sqlite [--seeds 1-3] [--shard i/N]\n"
+    "        [--jobs J] [--simulate] [any plan option but --seed]\n"
+    "                                           plan every job into the database; resumes\n"
+    "  db merge A.sqlite B.sqlite ... --out ALL.sqlite | db top --db D [--object O] [--k 10]\n"
+    "     | db export --db D --format jsonl [--out FILE]\n";
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace evograsp::cli;
   using Runner = nlohmann::json (*)(const CommandLine&);
-  const std::map<std::string, Runner> commands = {{"info", &runInfo},     {"energy", &runEnergy},
-                                                  {"plan", &runPlan},     {"quality", &runQuality},
-                                                  {"render", &runRender}, {"compare", &runCompare},
+  const std::map<std::string, Runner> commands = {{"info", &runInfo},
+                                                  {"energy", &runEnergy},
+                                                  {"plan", &runPlan},
+                                                  {"quality", &runQuality},
+                                                  {"render", &runRender},
+                                                  {"compare", &runCompare},
                                                   {"export-hand", &runExportHand},
-                                                  {"simulate", &runSimulate}};
+                                                  {"simulate", &runSimulate},
+                                                  {"batch", &runBatch},
+                                                  {"db", &runDb}};
   try {
     const CommandLine args(argc, argv);
     if (args.command().empty() || args.command() == "help" || args.flag("help")) {

@@ -120,6 +120,89 @@ store::RunRecord runJob(const Batch& batch, const BatchJob& job, const SharedPro
   return run;
 }
 
+// This shard's jobs that the database lacks; a job whose key came before (the same mesh under
+// two names is one object) runs once.
+struct Selection {
+  std::size_t in_shard = 0, already_done = 0, repeats = 0;
+};
+Selection selectJobs(Batch& batch, const std::vector<std::uint64_t>& seeds, const Shard& shard,
+                     const std::set<std::string>& done) {
+  Selection s;
+  std::set<std::string> queued;
+  for (const BatchJob& job :
+       batchJobs(batch.hands, batch.objects, seeds, batch.request.planner, batch.parameters)) {
+    if (!shard.owns(job.key)) continue;
+    ++s.in_shard;
+    if (!queued.insert(job.key).second)
+      ++s.repeats;
+    else if (done.count(job.key))
+      ++s.already_done;
+    else
+      batch.jobs.push_back(job);
+  }
+  return s;
+}
+
+struct Outcome {
+  bool interrupted = false;
+  double load_seconds = 0;  // waiting for the job's problem, summed over the jobs run
+};
+
+// Every selected job on `at_once` threads, each stored as it ends; a stop (Ctrl-C, SIGTERM) lets
+// the running jobs end without storing them.
+Outcome runJobs(const Batch& batch, SharedProblems& problems, store::GraspDatabase& db, int at_once,
+                int cores, BatchProgress& progress) {
+  std::mutex store_mutex;
+  StopToken stop;
+  Outcome outcome;
+  const StopOnSignals signals(stop);
+  std::vector<SlotJob> slot_jobs;
+  for (const BatchJob& job : batch.jobs)
+    slot_jobs.push_back({batch.request.threads, [&, job] {
+                           const auto start = std::chrono::steady_clock::now();
+                           const auto pair = problems.acquire(job.pair);
+                           const std::chrono::duration<double> loading =
+                               std::chrono::steady_clock::now() - start;
+                           const store::RunRecord run = stop.stopRequested()
+                                                            ? store::RunRecord{}
+                                                            : runJob(batch, job, pair.get(), stop);
+                           if (!stop.stopRequested()) {
+                             const std::lock_guard<std::mutex> lock(store_mutex);
+                             db.add(run);
+                             outcome.load_seconds += loading.count();
+                             progress.done(run.grasps.size(), run.status == "failed");
+                           }
+                           problems.release(job.pair);
+                         }});
+  runSlotJobs(slot_jobs, at_once, cores, stop);
+  outcome.interrupted = signals.signalled();
+  return outcome;
+}
+
+SharedProblems problemsOf(const Batch& batch, const CommandLine& args,
+                          const io::ObjectLoadOptions& load, const BuildCache& cache) {
+  std::vector<ModelPair> pairs;
+  for (const BatchModel& h : batch.hands)
+    for (const BatchModel& o : batch.objects) pairs.push_back({h.name, o.name, h.file, o.file});
+  std::vector<int> runs_per_pair(pairs.size(), 0);
+  for (const BatchJob& job : batch.jobs) ++runs_per_pair[job.pair];
+  return SharedProblems(pairs, load, args.get("range"), runs_per_pair, &cache,
+                        contactModeArg(args));
+}
+
+Batch batchFromArgs(const CommandLine& args, const io::ObjectLoadOptions& load) {
+  Batch batch;
+  batch.request = planRequestFromArgs(args.without("seeds"));
+  batch.physics = simulateArg(args);
+  batch.parameters = jobParameters(args);
+  const auto resources = io::ResourceLocator::fromEnvironment();
+  for (const std::string& h : splitCommas(args.required("hand")))
+    batch.hands.push_back(identifyHand(resources.hand(h)));
+  for (const fs::path& o : batchObjects(args.required("objects"), resources))
+    batch.objects.push_back(identifyObject(o, load));
+  return batch;
+}
+
 }  // namespace
 
 nlohmann::json runBatch(const CommandLine& args) {
@@ -128,96 +211,43 @@ nlohmann::json runBatch(const CommandLine& args) {
   accepted.insert(kBatchOptions.begin(), kBatchOptions.end());
   for (const std::string& n : physicsOptionNames()) accepted.insert(n);
   args.accept(accepted, {"no-cache", "simulate"});
-  if (args.has("seed")) throw UsageError{"batch takes --seeds (e.g. 1-3), not --seed"};
   const Shard shard = parseShard(args.get("shard").value_or("0/1"));
   const fs::path db_file = args.required("db");
-  Batch batch;
-  batch.request = planRequestFromArgs(args.without("seeds"));
-  batch.physics = simulateArg(args);
-  batch.parameters = jobParameters(args);
   const std::vector<std::uint64_t> seeds = parseSeeds(args.get("seeds").value_or("1"));
   const long jobs_at_once = args.integer("jobs").value_or(0);
   if (jobs_at_once < 0) throw UsageError{"--jobs must be 0 (one per core) or more"};
-
-  const auto resources = io::ResourceLocator::fromEnvironment();
   io::ObjectLoadOptions load;
   if (const auto scale = args.number("scale")) load.bare_mesh_scale = *scale;
-  for (const std::string& h : splitCommas(args.required("hand")))
-    batch.hands.push_back(identifyHand(resources.hand(h)));
-  for (const fs::path& o : batchObjects(args.required("objects"), resources))
-    batch.objects.push_back(identifyObject(o, load));
+  Batch batch = batchFromArgs(args, load);
 
   store::GraspDatabase db(db_file);
-  const std::set<std::string> done = db.jobs();
-  std::size_t in_shard = 0;
-  for (const BatchJob& job :
-       batchJobs(batch.hands, batch.objects, seeds, batch.request.planner, batch.parameters))
-    if (shard.owns(job.index)) {
-      ++in_shard;
-      if (!done.count(job.key)) batch.jobs.push_back(job);
-    }
-
-  std::vector<ModelPair> pairs;
-  for (const BatchModel& h : batch.hands)
-    for (const BatchModel& o : batch.objects) pairs.push_back({h.name, o.name, h.file, o.file});
-  std::vector<int> runs_per_pair(pairs.size(), 0);
-  for (const BatchJob& job : batch.jobs) ++runs_per_pair[job.pair];
+  const Selection selection = selectJobs(batch, seeds, shard, db.jobs());
   const BuildCache cache(args.flag("no-cache") ? fs::path() : BuildCache::defaultDirectory(),
                          &std::cerr);
-  SharedProblems problems(pairs, load, args.get("range"), runs_per_pair, &cache,
-                          contactModeArg(args));
-
+  SharedProblems problems = problemsOf(batch, args, load, cache);
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const int at_once = jobs_at_once > 0 ? static_cast<int>(jobs_at_once) : cores;
-  std::cerr << "batch: " << in_shard << " jobs in shard " << shard.index << "/" << shard.count
-            << ", " << in_shard - batch.jobs.size() << " already in " << db_file.string() << ", "
-            << batch.jobs.size() << " to run, " << at_once << " at a time\n";
+  std::cerr << "batch: " << selection.in_shard << " jobs in shard " << shard.index << "/"
+            << shard.count << ", " << selection.already_done << " already in " << db_file.string()
+            << ", " << selection.repeats << " repeats, " << batch.jobs.size() << " to run, "
+            << at_once << " at a time\n";
   BatchProgress progress(batch.jobs.size(), std::cerr);
-  std::mutex store_mutex;
-  StopToken stop;
-  bool interrupted = false;
-  double load_seconds = 0;
-  {
-    const StopOnSignals signals(stop);
-    std::vector<SlotJob> slot_jobs;
-    for (const BatchJob& job : batch.jobs)
-      slot_jobs.push_back(
-          {batch.request.threads, [&, job] {
-             const auto start = std::chrono::steady_clock::now();
-             const auto pair = problems.acquire(job.pair);
-             const double loading =
-                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-             if (!stop.stopRequested()) {
-               store::RunRecord run = runJob(batch, job, pair.get(), stop);
-               // A job cut short by a stop is not stored: the next run redoes it.
-               if (!stop.stopRequested()) {
-                 const std::lock_guard<std::mutex> lock(store_mutex);
-                 db.add(run);
-                 load_seconds += loading;
-                 progress.done(run.grasps.size(), run.status == "failed");
-               }
-             }
-             problems.release(job.pair);
-           }});
-    runSlotJobs(slot_jobs, at_once, cores, stop);
-    interrupted = signals.signalled();
-  }
-  nlohmann::json out = {
-      {"db", db_file.string()},
-      {"shard", std::to_string(shard.index) + "/" + std::to_string(shard.count)},
-      {"jobs_in_shard", in_shard},
-      {"already_done", in_shard - batch.jobs.size()},
-      {"run", progress.finished()},
-      {"failed", progress.failedCount()},
-      {"grasps", progress.grasps()},
-      {"mean_load_seconds",
-       progress.finished() ? load_seconds / static_cast<double>(progress.finished()) : 0.0},
-      {"seconds", progress.seconds()},
-      {"interrupted", interrupted}};
-  if (interrupted)
+  const Outcome outcome = runJobs(batch, problems, db, at_once, cores, progress);
+  if (outcome.interrupted)
     std::cerr << "batch: interrupted; " << progress.finished()
               << " jobs stored, the rest run when the same command is given again\n";
-  return out;
+  const double runs = static_cast<double>(std::max<std::size_t>(1, progress.finished()));
+  return {{"db", db_file.string()},
+          {"shard", std::to_string(shard.index) + "/" + std::to_string(shard.count)},
+          {"jobs_in_shard", selection.in_shard},
+          {"already_done", selection.already_done},
+          {"repeats", selection.repeats},
+          {"run", progress.finished()},
+          {"failed", progress.failedCount()},
+          {"grasps", progress.grasps()},
+          {"mean_load_seconds", outcome.load_seconds / runs},
+          {"seconds", progress.seconds()},
+          {"interrupted", outcome.interrupted}};
 }
 
 }  // namespace evograsp::cli

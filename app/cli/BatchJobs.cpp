@@ -87,6 +87,10 @@ Shard parseShard(const std::string& text) {
   return s;
 }
 
+bool Shard::owns(const std::string& job_key) const {
+  return std::stoull(job_key.substr(0, 15), nullptr, 16) % count == index;
+}
+
 BatchModel identifyHand(const fs::path& file) {
   BatchModel m{file.stem().string(), file, "", ""};
   try {

@@ -17,10 +17,12 @@ namespace evograsp::cli {
 std::vector<std::filesystem::path> batchObjects(const std::string& spec,
                                                 const io::ResourceLocator& resources);
 
-// "--shard i/N": job j belongs to shard j mod N. Throws UsageError for i >= N, N = 0 or syntax.
+// "--shard i/N": a job belongs to shard (its key as a number) mod N, so the same job, whatever
+// its place in the list, is always in the same shard. Throws UsageError for i >= N, N = 0 or
+// syntax.
 struct Shard {
   std::size_t index = 0, count = 1;
-  bool owns(std::size_t job) const { return job % count == index; }
+  bool owns(const std::string& job_key) const;
 };
 Shard parseShard(const std::string& text);
 

@@ -10,6 +10,7 @@ packages=(
   libcoin-dev libsoqt520-dev
   libeigen3-dev libqhull-dev libassimp-dev libfcl-dev libosmesa6-dev
   libtinyxml2-dev nlohmann-json3-dev zlib1g-dev liburdfdom-dev libmujoco-dev libsqlite3-dev
+  slurm-wlm
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth
 )

@@ -34,3 +34,11 @@ foreach(src ${EVOGRASP_TEST_SOURCES})
   endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${evograsp_test_timeout})
 endforeach()
+
+# scripts/slurm-batch.sh on a single-node Slurm that the test starts itself (root, slurm-wlm);
+# skipped, saying why, where Slurm cannot be started.
+add_test(NAME slurm.BatchArrayMergesToTheUnshardedGrasps
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm-batch-test.sh"
+                 "$<TARGET_FILE:evograsp-cli>" "${PROJECT_SOURCE_DIR}")
+set_tests_properties(slurm.BatchArrayMergesToTheUnshardedGrasps PROPERTIES
+                     SKIP_RETURN_CODE 77 TIMEOUT ${evograsp_test_timeout})

@@ -6,6 +6,7 @@ find_package(SoQt REQUIRED)
 add_library(evograsp_ui STATIC
   CoreGraspActions.cpp
   EigengraspDialog.cpp
+  GraspDatabaseDialog.cpp
   Launch.cpp
   LiveFinalGrasps.cpp
   MainWindow.cpp

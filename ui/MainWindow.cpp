@@ -16,6 +16,7 @@
 #include <QFileInfo>
 #include <QGLWidget>
 #include <QLabel>
+#include <QListWidget>
 #include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -36,10 +37,12 @@
 #include "core/io/ObjectLoader.h"
 #include "core/io/ResourceLocator.h"
 #include "core/planners/AnnealingPlanner.h"
+#include "core/store/GraspDatabase.h"
 #include "render/CoinInit.h"
 #include "render/GraspScene.h"
 #include "ui/CoreGraspActions.h"
 #include "ui/EigengraspDialog.h"
+#include "ui/GraspDatabaseDialog.h"
 #include "ui/LiveFinalGrasps.h"
 #include "ui/ModelChooser.h"
 #include "ui/PhysicsPlayback.h"
@@ -230,6 +233,8 @@ void MainWindow::buildMenus() {
       ->setObjectName("loadSessionAction");
   file->addAction(tr("&Save session…"), this, &MainWindow::chooseSessionToSave)
       ->setObjectName("saveSessionAction");
+  file->addAction(tr("Open grasp &database…"), this, &MainWindow::chooseGraspDatabase)
+      ->setObjectName("openGraspDatabaseAction");
   file->addSeparator();
   QAction* screenshot =
       file->addAction(tr("Export &screenshot (PNG)…"), this, &MainWindow::chooseScreenshot);
@@ -740,6 +745,56 @@ void MainWindow::chooseSessionToLoad() {
   const QString file = QFileDialog::getOpenFileName(this, tr("Load session"), QString(),
                                                     tr("EvoGrasp session (*.json)"));
   if (!file.isEmpty()) loadSession(file);
+}
+
+void MainWindow::chooseGraspDatabase() {
+  const QString file =
+      QFileDialog::getOpenFileName(this, tr("Open grasp database"), QString(),
+                                   tr("Grasp database (*.sqlite *.db);;All files (*)"));
+  if (!file.isEmpty()) openGraspDatabase(file);
+}
+
+bool MainWindow::openGraspDatabase(const QString& file) {
+  std::vector<store::StoredGrasp> grasps;
+  try {
+    const WaitCursor wait;
+    grasps =
+        store::GraspDatabase(file.toStdString(), store::GraspDatabase::Access::ReadOnly).grasps();
+  } catch (const std::exception& e) {
+    report(tr("Cannot open the grasp database"), QString::fromStdString(e.what()));
+    return false;
+  }
+  delete database_dialog_;
+  database_dialog_ = new GraspDatabaseDialog(file, std::move(grasps), this);
+  connect(database_dialog_, &GraspDatabaseDialog::graspChosen, this, &MainWindow::showStoredGrasp);
+  database_dialog_->show();
+  if (database_dialog_->objectList()->count() > 0) database_dialog_->objectList()->setCurrentRow(0);
+  return true;
+}
+
+void MainWindow::showStoredGrasp(const store::StoredGrasp& stored) {
+  const QString hand = QString::fromStdString(stored.hand.path);
+  const QString object = QString::fromStdString(stored.object.path);
+  if ((!problem_ || canonicalSpec(hand) != hand_spec_ || canonicalSpec(object) != object_spec_) &&
+      !openProblem(hand, object))
+    return;
+  const store::GraspRecord& g = stored.grasp;
+  FinalGrasp f;
+  f.X_OH = g.X_OH;
+  f.dofs = g.dofs;
+  f.joint_values = g.joints;
+  f.force_closure = g.force_closure;
+  f.epsilon = g.epsilon;
+  f.volume = g.volume;
+  for (const store::ContactRecord& c : g.contacts) {
+    GraspContact contact;
+    contact.point_O = c.point_O;
+    contact.normal_O = c.normal_O;
+    contact.mu = c.mu;
+    contact.link = c.link;
+    f.contacts.push_back(contact);
+  }
+  showFinalGrasp(f);
 }
 
 void MainWindow::chooseSessionToSave() {

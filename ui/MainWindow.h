@@ -13,6 +13,7 @@
 #include "core/evaluation/GraspProblem.h"
 #include "core/evaluation/PreGraspEvaluator.h"
 #include "core/planners/PlanTypes.h"
+#include "core/store/GraspRecord.h"
 #include "ui/GraspActions.h"
 
 class QAction;
@@ -37,6 +38,7 @@ class EigengraspDialog;
 class PlannerDialog;
 class LiveFinalGrasps;
 class PhysicsPlayback;
+class GraspDatabaseDialog;
 class ProblemLoader;
 struct PlanProgress;
 
@@ -78,6 +80,11 @@ class MainWindow final : public QMainWindow {
 
   bool saveSession(const QString& file);
   bool loadSession(const QString& file);
+  // File ▸ Open grasp database: lists its objects and grasps in a dialog (graspDatabaseDialog());
+  // a grasp chosen there is shown, its hand and object opened first when they are others.
+  bool openGraspDatabase(const QString& file);
+  void showStoredGrasp(const store::StoredGrasp& grasp);
+  GraspDatabaseDialog* graspDatabaseDialog() const { return database_dialog_; }
 
   // The 3D view as rendered (from the GL frame buffer; QWidget::grab() would be black).
   QImage grabView();
@@ -140,6 +147,7 @@ class MainWindow final : public QMainWindow {
   void chooseObject();
   void chooseSessionToLoad();
   void chooseSessionToSave();
+  void chooseGraspDatabase();
   void chooseScreenshot();
   void rememberRecent(const QString& key, const QString& spec);
   void fillRecentMenu();
@@ -197,6 +205,7 @@ class MainWindow final : public QMainWindow {
   QAction* auto_grasp_ = nullptr;
   QAction* quality_action_ = nullptr;
   PhysicsPlayback* physics_ = nullptr;
+  GraspDatabaseDialog* database_dialog_ = nullptr;
   QLabel* quality_ = nullptr;
   QLabel* hand_status_ = nullptr;
   ProblemLoader* loader_ = nullptr;

@@ -5,17 +5,21 @@
 #include <QApplication>
 #include <QLabel>
 #include <QLineEdit>
+#include <QListWidget>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QTableWidget>
+#include <QTemporaryDir>
 #include <QtTest>
 #include <cmath>
 #include <memory>
 
 #include "TestSupport.h"
 #include "core/grasp/FinalGrasp.h"
+#include "core/store/GraspDatabase.h"
 #include "render/GraspScene.h"
 #include "ui/CoreGraspActions.h"
+#include "ui/GraspDatabaseDialog.h"
 #include "ui/MainWindow.h"
 #include "ui/PhysicsPlayback.h"
 #include "ui/PlannerDialog.h"
@@ -153,6 +157,58 @@ class FinalGraspGuiTest : public QObject {
     QCOMPARE(played.count(), 2);
     QVERIFY(!physics.playing());
     QVERIFY(window_->handPose().isApprox(X_OH, 1e-12));
+  }
+
+  // File ▸ Open grasp database: a database holding a final grasp that core computed; the dialog
+  // lists the object and its grasps best first, and choosing one shows it with its quality.
+  void aGraspChosenFromADatabaseIsShown() {
+    Eigen::Isometry3d X_OH = Eigen::Isometry3d::Identity();
+    X_OH.linear() = Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+    X_OH.translation() = Eigen::Vector3d(90, 0, 0);
+    const Eigen::VectorXd open = Eigen::VectorXd::Zero(window_->problem()->hand().dofCount());
+    const evograsp::FinalGrasp f = coreFinalGrasp(*window_->problem(), X_OH, open, true);
+    QVERIFY(f.quality.force_closure);
+    store::RunRecord run;
+    run.job = "job";
+    run.hand = {"h", "Barrett", EVOGRASP_SOURCE_DIR "/resources/hands/barrett/barrett.xml"};
+    run.object = {"o", "glass", EVOGRASP_SOURCE_DIR "/resources/objects/glass.xml"};
+    for (int rank = 1; rank <= 2; ++rank) {
+      store::GraspRecord g;
+      g.rank = rank;
+      g.X_OH = f.grasp.X_OH;
+      g.dofs = f.grasp.dofs;
+      g.joints = f.grasp.joint_values;
+      g.epsilon = f.quality.epsilon / rank;
+      g.volume = f.quality.volume;
+      g.force_closure = true;
+      for (const GraspContact& c : f.contacts)
+        g.contacts.push_back({c.link, c.point_O, c.normal_O, c.mu});
+      run.grasps.push_back(g);
+    }
+    QTemporaryDir dir;
+    const QString file = dir.filePath("grasps.sqlite");
+    store::GraspDatabase(file.toStdString()).add(run);
+
+    window_->setHandPose(X_OH, open);  // somewhere else first
+    QVERIFY(window_->openGraspDatabase(file));
+    GraspDatabaseDialog* d = window_->graspDatabaseDialog();
+    QVERIFY(d && d->isVisible());
+    QCOMPARE(d->objectList()->count(), 1);
+    QCOMPARE(d->objectList()->item(0)->text(), QString("glass (2 grasps)"));
+    QCOMPARE(d->graspTable()->rowCount(), 2);
+    QVERIFY(d->graspTable()->item(0, 0)->text().toDouble() >
+            d->graspTable()->item(1, 0)->text().toDouble());
+    d->graspTable()->selectRow(0);
+    QVERIFY(window_->handPose().isApprox(f.grasp.X_OH, 1e-12));
+    QVERIFY(window_->handJoints().isApprox(f.grasp.joint_values, 1e-12));
+    QCOMPARE(window_->qualityLabel()->text(), expectedQuality(f));
+    QCOMPARE(window_->scene()->contactMarkerCount(), static_cast<int>(f.contacts.size()));
+
+    QString reported;
+    window_->setErrorReporter([&reported](const QString&, const QString& m) { reported = m; });
+    QVERIFY(!window_->openGraspDatabase(dir.filePath("missing.sqlite")));
+    QVERIFY2(reported.contains("no such grasp database"), qPrintable(reported));
+    window_->restoreDefaultErrorReporter();
   }
 
   void executeGraspOfAPlannedPreGraspShowsItsQuality() {

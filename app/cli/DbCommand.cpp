@@ -43,6 +43,7 @@ nlohmann::json graspJson(const store::StoredGrasp& s) {
                       {"force_closure", g.force_closure},
                       {"contacts", contacts}};
   j["physics_held"] = g.physics_held ? nlohmann::json(*g.physics_held) : nlohmann::json();
+  if (!g.physics.empty()) j["physics"] = nlohmann::json::parse(g.physics, nullptr, false);
   return j;
 }
 

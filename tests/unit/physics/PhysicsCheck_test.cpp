@@ -76,6 +76,23 @@ TEST_F(Physics, ABoxHoldsBelowTheFrictionLimitAndSlipsAboveIt) {
   EXPECT_LT(weak.penetration_mm, 1.0);
 }
 
+TEST_F(Physics, GraspItFrictionTakesTheTablesCoefficient) {
+  const HandModel hand = gripper();
+  const ObjectModel object = box();
+  PhysicsParameters p;
+  p.graspit_friction = true;
+  p.sliding_friction = 5.0;  // ignored with GraspIt!'s table: pushes sized on it would all hold
+  p.directions = {Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ()};
+  const double mu =
+      FrictionTable{}.staticFriction(hand.links[1].material.name, object.material.name);
+  ASSERT_LT(mu, 1.0);
+  const double limit_n = mu * p.kp_prismatic * p.squeeze_mm * 1e-3;
+  p.push_acceleration = 0.3 * limit_n / p.object_mass_kg;
+  EXPECT_TRUE(PhysicsScene(hand, object, p).simulate(handPose(), open(), touching()).held);
+  p.push_acceleration = 3.0 * limit_n / p.object_mass_kg;
+  EXPECT_FALSE(PhysicsScene(hand, object, p).simulate(handPose(), open(), touching()).held);
+}
+
 TEST_F(Physics, OneFingerAloneNeverHolds) {
   // The gripper without its coupling: the right finger stays open, the left pushes alone.
   HandModel hand = gripper();

@@ -46,15 +46,6 @@ std::string jobParameters(const CommandLine& args) {
   return j.dump();
 }
 
-std::vector<std::string> splitCommas(const std::string& text) {
-  std::vector<std::string> out;
-  std::size_t begin = 0;
-  for (std::size_t comma; (comma = text.find(',', begin)) != std::string::npos; begin = comma + 1)
-    out.push_back(text.substr(begin, comma - begin));
-  out.push_back(text.substr(begin));
-  return out;
-}
-
 store::GraspRecord graspRecord(const RankedFinalGrasp& g, const PhysicsResult* physics) {
   store::GraspRecord r;
   r.rank = g.rank;

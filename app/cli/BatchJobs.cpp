@@ -131,7 +131,7 @@ std::vector<BatchJob> batchJobs(const std::vector<BatchModel>& hands,
         key.text(planner);
         key.text(parameters);
         key.value(seed);
-        jobs.push_back({jobs.size(), h, o, h * objects.size() + o, seed, key.digest().hex()});
+        jobs.push_back({h, o, h * objects.size() + o, seed, key.digest().hex()});
       }
   return jobs;
 }

@@ -39,7 +39,6 @@ BatchModel identifyObject(const std::filesystem::path& file, const io::ObjectLoa
 // One (hand, object, seed) of the batch. Its key is the same for the same hand and object
 // contents, planner, parameters and seed, wherever the files are.
 struct BatchJob {
-  std::size_t index = 0;  // in the whole batch, before sharding
   std::size_t hand = 0, object = 0, pair = 0;
   std::uint64_t seed = 0;
   std::string key;

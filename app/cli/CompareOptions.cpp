@@ -13,8 +13,6 @@
 
 namespace evograsp::cli {
 
-namespace {
-
 std::vector<std::string> splitCommas(const std::string& text) {
   std::vector<std::string> items;
   std::stringstream in(text);
@@ -23,6 +21,8 @@ std::vector<std::string> splitCommas(const std::string& text) {
   if (!text.empty() && text.back() == ',') items.emplace_back();  // "1,2," has an empty last item
   return items;
 }
+
+namespace {
 
 std::string joined(const std::vector<std::string>& names) {
   std::string out;

@@ -32,6 +32,9 @@ std::set<std::string> compareOptionNames();
 // InvalidArgument for impossible values (zero threads, jobs or cores).
 CompareOptions compareOptionsFromArgs(const CommandLine& args);
 
+// The items of a comma list; "1,2," has an empty last item.
+std::vector<std::string> splitCommas(const std::string& text);
+
 // "1-10", "1-3,7": distinct non-negative seeds in the order given.
 std::vector<std::uint64_t> parseSeeds(const std::string& text);
 // "2" (every planner) or "evo=2,sa=1" (unnamed planners get 1), or both ("1,evo=2").

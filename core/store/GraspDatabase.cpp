@@ -144,13 +144,15 @@ void addGrasp(Sqlite& db, std::int64_t run_id, const GraspRecord& g) {
   }
 }
 
-// The grasps (with contacts) of the rows `sql` selects from grasps, in rank order per run.
-std::vector<std::pair<std::int64_t, GraspRecord>> readGrasps(Sqlite& db, const std::string& sql,
+// The grasps `selection` (joins, WHERE, ORDER BY, LIMIT after "FROM grasps g") picks, with their
+// run ids and contacts; `bound`, when not empty, fills its two parameters.
+std::vector<std::pair<std::int64_t, GraspRecord>> readGrasps(Sqlite& db,
+                                                             const std::string& selection,
                                                              const std::string& bound) {
   Statement s = db.prepare(
       "SELECT g.id, g.run_id, g.rank, g.state, g.pose, g.dofs, g.joints, g.q_pre, g.q_final, "
       "g.epsilon, g.volume, g.force_closure, g.physics_held, g.physics FROM grasps g " +
-      sql);
+      selection);
   if (!bound.empty()) s.bind(1, bound).bind(2, bound);
   std::vector<std::pair<std::int64_t, GraspRecord>> out;
   std::map<std::int64_t, std::size_t> index;
@@ -172,8 +174,12 @@ std::vector<std::pair<std::int64_t, GraspRecord>> readGrasps(Sqlite& db, const s
     index[s.integer(0)] = out.size();
     out.emplace_back(s.integer(1), std::move(g));
   }
-  Statement c =
-      db.prepare("SELECT grasp_id, link, px, py, pz, nx, ny, nz, mu FROM contacts ORDER BY id");
+  // Only the chosen grasps' contacts.
+  Statement c = db.prepare(
+      "SELECT grasp_id, link, px, py, pz, nx, ny, nz, mu FROM contacts WHERE grasp_id IN "
+      "(SELECT g.id FROM grasps g " +
+      selection + ") ORDER BY id");
+  if (!bound.empty()) c.bind(1, bound).bind(2, bound);
   while (c.step()) {
     const auto it = index.find(c.integer(0));
     if (it == index.end()) continue;
@@ -306,11 +312,11 @@ std::vector<StoredGrasp> GraspDatabase::grasps(const std::string& object, std::s
           ? std::string()
           : "JOIN runs r ON r.id = g.run_id WHERE r.object_name = ? OR r.object_path = ? ";
   std::vector<StoredGrasp> out;
-  for (auto& [run_id, g] :
-       readGrasps(*db_, where + "ORDER BY g.epsilon DESC, g.q_final ASC, g.id ASC", object)) {
+  const std::string order = "ORDER BY g.epsilon DESC, g.q_final ASC, g.id ASC" +
+                            (limit > 0 ? " LIMIT " + std::to_string(limit) : std::string());
+  for (auto& [run_id, g] : readGrasps(*db_, where + order, object)) {
     const RunRecord& r = runs_by_id.at(run_id);
     out.push_back({r.job, r.planner, r.seed, r.hand, r.object, std::move(g)});
-    if (limit > 0 && out.size() == limit) break;
   }
   return out;
 }

@@ -29,6 +29,16 @@ std::string boxText(bool drop_a_face) {
   return io::offText(box);
 }
 
+// Bit for bit: the same verdict, displacements and rotations.
+void expectSameResult(const PhysicsResult& a, const PhysicsResult& b) {
+  EXPECT_EQ(a.held, b.held);
+  ASSERT_EQ(a.directions.size(), b.directions.size());
+  for (std::size_t i = 0; i < a.directions.size(); ++i) {
+    EXPECT_EQ(a.directions[i].displacement_mm, b.directions[i].displacement_mm) << "push " << i;
+    EXPECT_EQ(a.directions[i].rotation_deg, b.directions[i].rotation_deg) << "push " << i;
+  }
+}
+
 class Physics : public ::testing::Test {
  protected:
   HandModel gripper() const {
@@ -112,14 +122,7 @@ TEST_F(Physics, TheSameInputGivesTheSameResult) {
   const PhysicsScene scene(hand, object, p);
   Eigen::Isometry3d X = handPose();
   X.rotate(Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitX()));
-  const PhysicsResult a = scene.simulate(X, open(), touching());
-  const PhysicsResult b = scene.simulate(X, open(), touching());
-  ASSERT_EQ(a.directions.size(), b.directions.size());
-  EXPECT_EQ(a.held, b.held);
-  for (std::size_t i = 0; i < a.directions.size(); ++i) {
-    EXPECT_EQ(a.directions[i].displacement_mm, b.directions[i].displacement_mm);
-    EXPECT_EQ(a.directions[i].rotation_deg, b.directions[i].rotation_deg);
-  }
+  expectSameResult(scene.simulate(X, open(), touching()), scene.simulate(X, open(), touching()));
 }
 
 TEST_F(Physics, APushThatEndsAtRestGivesTheFullPushVerdict) {
@@ -222,12 +225,7 @@ TEST_F(Physics, GraspsOnManyThreadsGiveTheOneThreadResults) {
   ASSERT_EQ(b.size(), grasps.size());
   std::sort(heard.begin(), heard.end());
   EXPECT_EQ(heard, (std::vector<std::size_t>{0, 1, 2, 3, 4}));
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    EXPECT_EQ(a[i].held, b[i].held);
-    ASSERT_EQ(a[i].directions.size(), b[i].directions.size());
-    for (std::size_t k = 0; k < a[i].directions.size(); ++k)
-      EXPECT_EQ(a[i].directions[k].displacement_mm, b[i].directions[k].displacement_mm);
-  }
+  for (std::size_t i = 0; i < a.size(); ++i) expectSameResult(a[i], b[i]);
   StopToken stop;
   stop.requestStop();
   for (const PhysicsResult& r : simulateGrasps(scene, grasps, three, &stop)) {

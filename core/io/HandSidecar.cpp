@@ -7,6 +7,7 @@
 
 #include "core/Errors.h"
 #include "core/io/EigenGraspLoader.h"
+#include "core/io/FileCheck.h"
 #include "core/io/MeshLoader.h"
 #include "core/io/VirtualContactLoader.h"
 
@@ -166,7 +167,7 @@ HandSidecar readHandSidecar(const std::filesystem::path& description) {
   HandSidecar s;
   std::filesystem::path file = description;
   file.replace_extension(".evograsp.json");
-  if (!std::filesystem::exists(file)) return s;
+  if (!fileExists(file)) return s;
   s.file = file;
   nlohmann::json j;
   try {

@@ -20,6 +20,7 @@
 #include <tuple>
 
 #include "core/Errors.h"
+#include "core/io/FileCheck.h"
 #include "core/io/IsolatedMeshRead.h"
 #include "core/io/OffReader.h"
 #include "core/io/PlyReader.h"
@@ -171,9 +172,7 @@ bool isInventorFile(const std::filesystem::path& file) {
 }
 
 TriangleMesh loadMesh(const std::filesystem::path& file) {
-  if (!std::filesystem::exists(file)) throw LoadError(file.string(), "", "mesh file not found");
-  if (std::filesystem::is_directory(file))
-    throw LoadError(file.string(), "", "is a directory, not a mesh file");
+  requireFile(file, "mesh file not found", "mesh file");
   const std::string ext = lowerExtension(file);
   TriangleMesh mesh;
   if (ext == ".off") {

@@ -6,6 +6,7 @@
 #include <system_error>
 
 #include "core/Errors.h"
+#include "core/io/FileCheck.h"
 
 namespace evograsp::io {
 
@@ -38,31 +39,31 @@ ResourceLocator ResourceLocator::fromEnvironment() {
 }
 
 fs::path ResourceLocator::hand(const std::string& name_or_path) const {
-  if (fs::is_regular_file(name_or_path)) return name_or_path;
+  if (regularFileExists(name_or_path)) return name_or_path;
   if (!looksLikePath(name_or_path))
     for (const auto& root : roots_) {
       const fs::path p = root / "hands" / name_or_path / (name_or_path + ".xml");
-      if (fs::is_regular_file(p)) return p;
+      if (regularFileExists(p)) return p;
     }
-  throw LoadError(name_or_path, "",
-                  looksLikePath(name_or_path)
-                      ? "file not found"
-                      : "no such built-in hand (available: " + join(handNames()) +
-                            "), and no such file");
+  throw LoadError(
+      name_or_path, "",
+      looksLikePath(name_or_path)
+          ? "file not found"
+          : "no such built-in hand (available: " + join(handNames()) + "), and no such file");
 }
 
 fs::path ResourceLocator::object(const std::string& name_or_path) const {
-  if (fs::is_regular_file(name_or_path)) return name_or_path;
+  if (regularFileExists(name_or_path)) return name_or_path;
   if (!looksLikePath(name_or_path))
     for (const auto& root : roots_) {
       const fs::path p = root / "objects" / (name_or_path + ".xml");
-      if (fs::is_regular_file(p)) return p;
+      if (regularFileExists(p)) return p;
     }
-  throw LoadError(name_or_path, "",
-                  looksLikePath(name_or_path)
-                      ? "file not found"
-                      : "no such built-in object (available: " + join(objectNames()) +
-                            "), and no such file");
+  throw LoadError(
+      name_or_path, "",
+      looksLikePath(name_or_path)
+          ? "file not found"
+          : "no such built-in object (available: " + join(objectNames()) + "), and no such file");
 }
 
 std::vector<std::string> ResourceLocator::handNames() const {

@@ -4,6 +4,7 @@
 
 #include "core/Errors.h"
 #include "core/geometry/PrimitiveMeshes.h"
+#include "core/io/FileCheck.h"
 #include "core/io/MeshLoader.h"
 
 namespace evograsp::io {
@@ -95,7 +96,7 @@ std::filesystem::path resolveUrdfMesh(const std::string& uri, const std::filesys
     for (const auto& root : {folder / package, folder}) {
       if (root == folder && folder.filename() != package) continue;
       const std::filesystem::path candidate = root / inside;
-      if (std::filesystem::exists(candidate)) return candidate;
+      if (fileExists(candidate)) return candidate;
     }
     searched += (searched.empty() ? "" : ", ") + folder.string();
   }

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/Errors.h"
+#include "core/io/FileCheck.h"
 
 namespace evograsp::io {
 
@@ -45,7 +46,7 @@ std::string integerRange(int lo, int hi) {
 
 XmlDocument::XmlDocument(const std::filesystem::path& file)
     : file_(file), doc_(std::make_unique<tinyxml2::XMLDocument>()) {
-  if (!std::filesystem::exists(file)) throw LoadError(file.string(), "", "file not found");
+  requireFile(file, "file not found");
   if (doc_->LoadFile(file.c_str()) != tinyxml2::XML_SUCCESS) {
     std::ostringstream msg;
     msg << "malformed XML";

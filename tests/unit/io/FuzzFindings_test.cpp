@@ -9,6 +9,7 @@
 
 #include "core/Errors.h"
 #include "core/io/MeshLoader.h"
+#include "core/io/ObjectLoader.h"
 #include "support/TempDir.h"
 #include "support/TestPaths.h"
 
@@ -69,6 +70,28 @@ INSTANTIATE_TEST_SUITE_P(Fuzz, FuzzFinding, ::testing::Values(kOffCornerCountOve
                              if (c == '.') c = '_';
                            return n;
                          });
+
+// object_xml, 20 s: a geometry file name of 250 bytes, too long for the system to look up, made
+// std::filesystem::exists throw filesystem_error out of the loader (std::terminate).
+TEST(FuzzFindingObjectXml, AGeometryNameTooLongToLookUpEndsInALoadError) {
+  test::TempDir dir;
+  const std::string bytes =
+      std::string("<?xml version=\"1.0\" ?>\n<root><geometryFile type=\"off\">spray_b") +
+      std::string(56, '\xff') + std::string(124, '\xe5') + std::string(64, '\xff') +
+      "ottLe.off</geometryFile>\n</root>\n";
+  const auto file = dir.write("fuzz.xml", bytes);
+  try {
+    loadObject(file);
+    ADD_FAILURE() << "no LoadError";
+  } catch (const LoadError& e) {
+    EXPECT_NE(std::string(e.what()).find("mesh file not found (File name too long)"),
+              std::string::npos)
+        << e.what();
+  }
+  const auto r = test::runCommand(test::cliPath().string() + " info --object " + file.string());
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("File name too long"), std::string::npos) << r.err;
+}
 
 }  // namespace
 }  // namespace evograsp::io

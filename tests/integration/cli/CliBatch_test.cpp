@@ -139,7 +139,9 @@ TEST_F(CliBatch, FourShardsMergeToTheWholeBatch) {
   EXPECT_EQ(graspSet("merged.sqlite"), graspSet("whole.sqlite"));
   const auto twice = test::runCommand(merge);
   ASSERT_EQ(twice.exit_code, 0) << twice.err;
-  for (const auto& [file, added] : nlohmann::json::parse(twice.out)["added_runs"].items())
+  // Kept in a variable: items() of a temporary would outlive it in the loop.
+  const auto again = nlohmann::json::parse(twice.out);
+  for (const auto& [file, added] : again["added_runs"].items())
     EXPECT_EQ(added, 0) << file << ": a merge again adds nothing";
   EXPECT_EQ(graspSet("merged.sqlite"), graspSet("whole.sqlite"));
 }

@@ -25,11 +25,13 @@ Eigen::Isometry3d pose(const Eigen::Vector3d& t_mm, const Eigen::Quaterniond& q)
   return X;
 }
 
-// Argument: 1 runs every push in full (settle_seconds = 0), 0 lets a push end once the object is at
-// rest: the pair is one paired comparison.
+// Arguments: 1 runs every push in full (settle_seconds = 0), 0 lets a push end once the object
+// is at rest; then the contact patch radius (mm). Each variant runs beside the default in one
+// call, a paired comparison.
 PhysicsParameters parametersFor(const benchmark::State& state) {
   PhysicsParameters p;
   if (state.range(0) == 1) p.settle_seconds = 0;
+  p.contact_patch_mm = static_cast<double>(state.range(1));
   return p;
 }
 
@@ -68,8 +70,20 @@ void GripperBox(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
-BENCHMARK(BarrettGlass)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(5.0);
-BENCHMARK(GripperBox)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
+BENCHMARK(BarrettGlass)
+    ->Args({0, 24})
+    ->Args({0, 16})
+    ->Args({1, 24})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(5.0);
+BENCHMARK(GripperBox)
+    ->Args({0, 24})
+    ->Args({0, 16})
+    ->Args({1, 24})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(3.0);
 
 }  // namespace
 }  // namespace evograsp

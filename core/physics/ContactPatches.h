@@ -11,8 +11,10 @@ namespace evograsp {
 // into small patches, each its own convex piece, a link touches at one point per patch, a
 // contact area as real fingers have. Each patch is its triangles' corners together with the
 // same corners moved `thickness_mm` inward (against their face normals), so that its hull has
-// volume and stays inside the link's surface. Patches are found by halving the triangle set
-// across its longest side until each fits in a sphere of `radius_mm`. Deterministic.
+// volume and stays inside the link's surface; where the material behind a face is thinner than
+// twice that (a thin wall), they move half its width, so the hull does not reach through. Patches
+// are found by halving the triangle set across its longest side until each fits in a sphere of
+// `radius_mm`. Deterministic.
 std::vector<std::vector<Eigen::Vector3d>> contactPatches(const TriangleMesh& mesh, double radius_mm,
                                                          double thickness_mm);
 

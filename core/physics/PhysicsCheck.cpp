@@ -13,8 +13,6 @@ namespace evograsp {
 
 namespace {
 
-using DataPtr = std::unique_ptr<mjData, decltype(&mj_deleteData)>;
-
 // How often a push looks whether the object has passed a limit.
 constexpr int kPushCheckSteps = 10;
 
@@ -134,11 +132,12 @@ std::pair<double, double> objectSpeed(const PhysicsSceneModel& s, const mjModel&
   return {1000.0 * mju_norm3(v), 180.0 / M_PI * mju_norm3(v + 3)};
 }
 
-PushResult push(const PhysicsSceneModel& s, const mjData& squeezed, mjData& d,
+PushResult push(const PhysicsSceneModel& s, const MujocoState& squeezed, mjData& d,
                 const Eigen::Vector3d& direction, Stepper& stepper) {
   const PhysicsParameters& p = s.parameters;
   const mjModel& m = *s.mj;
-  mj_copyData(&d, &m, &squeezed);
+  squeezed.restore(m, d);
+  mj_kinematics(&m, &d);
   PushResult r;
   r.force_n = direction.normalized() * p.push_acceleration * p.object_mass_kg;
   for (int k = 0; k < 3; ++k) d.xfrc_applied[6 * s.object_body + k] = r.force_n[k];
@@ -173,11 +172,11 @@ PushResult push(const PhysicsSceneModel& s, const mjData& squeezed, mjData& d,
   return r;
 }
 
-// The warnings `d` raised since `since` (its state when it was copied, or null for all).
-void collectWarnings(const mjData& d, const mjData* since, std::vector<std::string>& warnings,
-                     bool& unstable) {
+// The warnings raised between `since` (null: the start) and `now`.
+void collectWarnings(const mjWarningStat* now, const mjWarningStat* since,
+                     std::vector<std::string>& warnings, bool& unstable) {
   for (int w = 0; w < mjNWARNING; ++w)
-    if (const int count = d.warning[w].number - (since ? since->warning[w].number : 0); count > 0) {
+    if (const int count = now[w].number - (since ? since[w].number : 0); count > 0) {
       warnings.push_back(std::string("MuJoCo: ") + kWarningNames[w] + " (" + std::to_string(count) +
                          " times)");
       unstable = unstable || w == mjWARN_BADQACC || w == mjWARN_BADQPOS || w == mjWARN_BADQVEL;
@@ -225,7 +224,8 @@ PhysicsResult PhysicsScene::simulate(const Eigen::Isometry3d& X_OH,
   result.warnings = s.warnings;
   io::MujocoWarningScope scope(result.warnings);
   const mjModel& m = *s.mj;
-  DataPtr d(mj_makeData(&m), mj_deleteData), squeezed(mj_makeData(&m), mj_deleteData);
+  const MujocoDataPool::Lease d = s.data.acquire(m);
+  MujocoState squeezed;
   const Eigen::Quaterniond q(X_OH.linear());
   for (int k = 0; k < 3; ++k) d->mocap_pos[3 * s.palm_mocap + k] = X_OH.translation()[k] / 1000.0;
   const double wxyz[4] = {q.w(), q.x(), q.y(), q.z()};
@@ -242,7 +242,7 @@ PhysicsResult PhysicsScene::simulate(const Eigen::Isometry3d& X_OH,
     joints = *start_joints;
   else
     computeJointValues(s.hand, start_dofs, joints);
-  result.penetration_mm = startPenetrationMm(s.hand, s.object, X_OH, joints);
+  result.penetration_mm = startPenetrationMm(s.hand, s.object, *s.object_bins, X_OH, joints);
   bool unstable = false;
   if (result.penetration_mm > p.max_penetration_mm) {
     result.failure = "the hand starts inside the object";
@@ -256,13 +256,13 @@ PhysicsResult PhysicsScene::simulate(const Eigen::Isometry3d& X_OH,
     going = going && drive(s, *d, grasp_dofs, squeeze, p.drive_seconds, stepper);
     stepper.beginPhase(PhysicsFrame::Phase::Settle);
     going = going && run(m, *d, p.drive_seconds, stepper);
-    mj_copyData(squeezed.get(), &m, d.get());
+    squeezed.save(m, *d);
     result.held = going;
     for (std::size_t i = 0; going && i < p.directions.size(); ++i) {
       stepper.beginPhase(PhysicsFrame::Phase::Push, static_cast<int>(i));
-      result.directions.push_back(push(s, *squeezed, *d, p.directions[i], stepper));
+      result.directions.push_back(push(s, squeezed, *d, p.directions[i], stepper));
       result.held = result.held && result.directions.back().held;
-      collectWarnings(*d, squeezed.get(), result.warnings, unstable);
+      collectWarnings(d->warning, squeezed.warnings(), result.warnings, unstable);
       going = !stepper.stopped();
     }
     if (stepper.stopped()) {
@@ -272,7 +272,8 @@ PhysicsResult PhysicsScene::simulate(const Eigen::Isometry3d& X_OH,
       result.failure = "the object slipped";
     }
   }
-  collectWarnings(result.directions.empty() ? *d : *squeezed, nullptr, result.warnings, unstable);
+  collectWarnings(result.directions.empty() ? d->warning : squeezed.warnings(), nullptr,
+                  result.warnings, unstable);
   if (unstable && result.failure != "stopped") {
     result.held = false;
     result.failure = "the simulation went unstable";

@@ -84,12 +84,20 @@ void checkParameters(const PhysicsParameters& p) {
       throw InvalidArgument("physics: push directions must be finite and non-zero");
 }
 
-std::string sceneHead(const PhysicsParameters& p) {
+// Constraint rows: an elliptic cone of condim 4 takes 4 per contact, and each joint at most
+// one for its limit and one for its coupling. MuJoCo 2.2 sizes dense arrays by the square of this,
+// so it is what the contacts need, not more: every test resets and copies them.
+int constraintRows(const PhysicsParameters& p, std::size_t joints) {
+  return 4 * p.max_contacts + 2 * static_cast<int>(joints) + 8;
+}
+
+std::string sceneHead(const PhysicsParameters& p, std::size_t joints) {
   auto out = precise();
   // Elliptic cones and a high impratio keep the friction of a held object from creeping.
   out << "  <option timestep=\"" << p.timestep
       << "\" gravity=\"0 0 0\" cone=\"elliptic\" impratio=\"10\"/>\n"
-      << "  <size nconmax=\"" << p.max_contacts << "\" njmax=\"" << 6 * p.max_contacts << "\"/>\n"
+      << "  <size nconmax=\"" << p.max_contacts << "\" njmax=\"" << constraintRows(p, joints)
+      << "\"/>\n"
       << "  <default>\n    <geom condim=\"4\"/>\n  </default>\n";
   return out.str();
 }
@@ -209,7 +217,7 @@ void buildPhysicsModel(PhysicsSceneModel& scene, const HandModel& hand, const Ob
 
   io::ExportModel model = io::exportModel(hand);
   io::MjcfScene extras;
-  extras.head = sceneHead(p);
+  extras.head = sceneHead(p, model.joints.size());
   // Far from the object until a grasp places it, so the compiler's own step finds no contacts.
   extras.palm_attributes = " mocap=\"true\" pos=\"0 0 100\"";
   // Damping near critical for each actuator's gain, so a finger settles on the object within
@@ -233,6 +241,7 @@ void buildPhysicsModel(PhysicsSceneModel& scene, const HandModel& hand, const Ob
       io::compileMjcf("scene.xml", vfs.get(), scene.warnings, "physics scene for " + hand.name);
   mj_deleteVFS(vfs.get());
   mapModel(scene, model);
+  scene.object_bins = std::make_unique<TriangleBins>(object.mesh);
 }
 
 }  // namespace evograsp

@@ -2,7 +2,9 @@
 
 // What PhysicsScene keeps of its compiled MuJoCo model; shared by the scene's build and its
 // simulation, and nothing else.
+#include "core/geometry/TriangleBins.h"
 #include "core/io/MujocoCompile.h"
+#include "core/physics/MujocoDataPool.h"
 #include "core/physics/PhysicsCheck.h"
 
 namespace evograsp {
@@ -29,6 +31,8 @@ struct PhysicsSceneModel {
   int dof_count = 0;
   int object_body = -1, object_qpos = -1, palm_mocap = -1;
   std::vector<std::string> warnings;
+  std::unique_ptr<TriangleBins> object_bins;  // for the start-penetration check
+  mutable MujocoDataPool data;                // one mjData per test running
 };
 
 // Builds the scene's MuJoCo model from the hand and the object (PhysicsSceneBuild.cpp).

@@ -1,6 +1,10 @@
 #include "core/physics/StartPenetration.h"
 
+#include <algorithm>
+
 #include "core/geometry/ClosestPoint.h"
+#include "core/geometry/RayTriangle.h"
+#include "core/geometry/TriangleBins.h"
 #include "core/geometry/TriangleSplit.h"
 #include "core/kinematics/HandState.h"
 
@@ -12,40 +16,36 @@ namespace {
 // or edge deep in the object has some inside, not only its corners.
 constexpr double kSpacingMm = 4.0;
 
-// Möller–Trumbore: does the ray p + t·d, t > 0, cross triangle (a, b, c)?
-bool crosses(const Eigen::Vector3d& p, const Eigen::Vector3d& d, const Eigen::Vector3d& a,
-             const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
-  const Eigen::Vector3d e1 = b - a, e2 = c - a, h = d.cross(e2);
-  const double det = e1.dot(h);
-  if (std::abs(det) < 1e-14) return false;
-  const Eigen::Vector3d s = p - a;
-  const double u = s.dot(h) / det;
-  if (u < 0 || u > 1) return false;
-  const Eigen::Vector3d q = s.cross(e1);
-  const double v = d.dot(q) / det;
-  if (v < 0 || u + v > 1) return false;
-  return e2.dot(q) / det > 0;
-}
-
-bool inside(const TriangleMesh& mesh, const Eigen::Vector3d& p) {
-  // An irrational-looking direction, so that the ray meets no edge or vertex exactly.
-  const Eigen::Vector3d d = Eigen::Vector3d(0.3141, 0.2718, 0.9109).normalized();
-  int crossings = 0;
-  for (std::size_t t = 0; t < mesh.triangleCount(); ++t)
-    crossings += crosses(p, d, mesh.corner(t, 0), mesh.corner(t, 1), mesh.corner(t, 2));
-  return crossings % 2 == 1;
+// Whether p is inside the closed mesh: the parity of the surface crossings of a ray from p nearly
+// along +z (tilted so that it meets no edge of an axis-aligned mesh exactly), out to `top`, the
+// mesh's highest z. The bins give the triangles of the ray's column only; each counts once.
+bool inside(const TriangleBins& bins, const Eigen::Vector3d& p, double top,
+            std::vector<int>& hits) {
+  const Eigen::Vector3d d = Eigen::Vector3d(1.3e-4, 0.7e-4, 1.0).normalized();
+  const Eigen::Vector3d end = p + (top - p.z() + 1.0) / d.z() * d;
+  hits.clear();
+  bins.forEachNear(p.cwiseMin(end), p.cwiseMax(end), [&](int t) {
+    if (std::isfinite(
+            rayTriangleHit(p, d, bins.corner(t, 0), bins.corner(t, 1), bins.corner(t, 2))))
+      hits.push_back(t);
+    return true;
+  });
+  std::sort(hits.begin(), hits.end());
+  return (std::unique(hits.begin(), hits.end()) - hits.begin()) % 2 == 1;
 }
 
 }  // namespace
 
 double startPenetrationMm(const HandModel& hand, const ObjectModel& object,
-                          const Eigen::Isometry3d& X_OH, const Eigen::VectorXd& joint_values) {
+                          const TriangleBins& object_bins, const Eigen::Isometry3d& X_OH,
+                          const Eigen::VectorXd& joint_values) {
   HandState state(hand);
   state.joint_values = joint_values;
   forwardKinematics(hand, state);
   const Aabb box = boundingBox(object.mesh);
   double deepest = 0.0;
   std::vector<Eigen::Vector3d> samples;
+  std::vector<int> hits;
   for (int l = 0; l < hand.linkCount(); ++l) {
     const Eigen::Isometry3d X_OL = X_OH * state.X_HL[static_cast<std::size_t>(l)];
     const TriangleMesh& mesh = hand.links[static_cast<std::size_t>(l)].mesh;
@@ -55,7 +55,7 @@ double startPenetrationMm(const HandModel& hand, const ObjectModel& object,
                           X_OL * mesh.corner(t, 2), kSpacingMm, samples);
     for (const Eigen::Vector3d& p : samples) {
       if ((p.array() < box.min.array()).any() || (p.array() > box.max.array()).any()) continue;
-      if (!inside(object.mesh, p)) continue;
+      if (!inside(object_bins, p, box.max.z(), hits)) continue;
       deepest = std::max(deepest, closestPointBruteForce(object.mesh, p).distance);
     }
   }

@@ -1,7 +1,8 @@
 // Grasps simulated per second per core by the physics check (PhysicsScene::simulate, one thread):
-// the built-in Barrett holding the built-in glass in one of its planned force-closure grasps
-// (planner seed 1; the pose and postures below are that plan's first final grasp), and the test
-// gripper squeezing a box. The scene is compiled once, outside the timing.
+// the built-in Barrett and the built-in human hand holding the built-in glass in one of their
+// planned force-closure grasps (planner seed 1; the pose and postures below are that plan's first
+// final grasp), and the test gripper squeezing a box. The scene is compiled once, outside the
+// timing.
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
@@ -54,6 +55,28 @@ void BarrettGlass(benchmark::State& state) {
       static_cast<double>(held) / static_cast<double>(state.iterations());
 }
 
+// The built-in 20-DOF human hand around the built-in glass, its first final grasp of seed 1.
+void HumanGlass(benchmark::State& state) {
+  const fs::path resources = EVOGRASP_BENCH_RESOURCE_DIR;
+  const PhysicsScene scene(io::loadHand(resources / "hands/human/human.xml"),
+                           io::loadObject(resources / "objects/glass.xml"), parametersFor(state));
+  const Eigen::Isometry3d X_OH =
+      pose({43.75829929543929, 97.0858522934468, 35.98503453635894},
+           {0.4443488631049273, 0.5382215231587512, -0.35733652367825847, -0.6206305573459703});
+  Eigen::VectorXd dofs(20);
+  dofs << -0.3490658503988659, -0.1391992696909193, 0.6243686944312774, 0.8799509086501986, 0.0,
+      -0.05511135548542341, 1.1965640721507727, 1.0191617784152618, 0.3490658503988659,
+      0.12618119823170523, 1.0311365622310051, 0.9223906568194365, 0.5235987755982988,
+      0.011304598257467524, 0.824718980726111, 0.7503004868653739, 0.4836846083924415,
+      1.0471975511965976, 0.3333078066649612, 1.079266159867545;
+  int held = 0;
+  for (auto _ : state) held += scene.simulate(X_OH, dofs, dofs).held;
+  state.counters["grasps_per_second"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["held_fraction"] =
+      static_cast<double>(held) / static_cast<double>(state.iterations());
+}
+
 void GripperBox(benchmark::State& state) {
   const fs::path dir = fs::temp_directory_path() / "evograsp-bench-physics";
   fs::create_directories(dir);
@@ -70,20 +93,14 @@ void GripperBox(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
-BENCHMARK(BarrettGlass)
-    ->Args({0, 24})
-    ->Args({0, 16})
-    ->Args({1, 24})
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime()
-    ->MinTime(5.0);
-BENCHMARK(GripperBox)
-    ->Args({0, 24})
-    ->Args({0, 16})
-    ->Args({1, 24})
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime()
-    ->MinTime(3.0);
+// The default (16 mm patches, settled pushes) beside larger patches and full pushes.
+void pairedVariants(benchmark::internal::Benchmark* b) {
+  b->Args({0, 16})->Args({0, 24})->Args({1, 16})->Unit(benchmark::kMillisecond)->UseRealTime();
+}
+
+BENCHMARK(BarrettGlass)->Apply(pairedVariants)->MinTime(5.0);
+BENCHMARK(HumanGlass)->Apply(pairedVariants)->MinTime(5.0);
+BENCHMARK(GripperBox)->Apply(pairedVariants)->MinTime(3.0);
 
 }  // namespace
 }  // namespace evograsp

@@ -27,6 +27,7 @@ const NumberOption kNumbers[] = {
     {"timestep", &PhysicsParameters::timestep},
     {"contact-patch-mm", &PhysicsParameters::contact_patch_mm},
     {"settle-seconds", &PhysicsParameters::settle_seconds},
+    {"contact-bulge-mm", &PhysicsParameters::contact_bulge_mm},
 };
 
 }  // namespace

@@ -19,12 +19,24 @@ struct Piece {
   Eigen::Vector3d centroid() const { return (corners[0] + corners[1] + corners[2]) / 3.0; }
 };
 
+// Whether some corner of the pieces stands in front of some piece's face by more than `bulge`:
+// the surface is concave there, and its hull would bridge the hollow, touching what lies in it
+// (a finger through a mug's handle) though the surface itself does not.
+bool bulges(const std::vector<Piece>& pieces, std::size_t begin, std::size_t end, double bulge) {
+  for (std::size_t i = begin; i < end; ++i)
+    for (std::size_t j = begin; j < end; ++j)
+      for (const auto& c : pieces[j].corners)
+        if (pieces[i].normal.dot(c - pieces[i].corners[0]) > bulge) return true;
+  return false;
+}
+
 void split(std::vector<Piece>& pieces, std::size_t begin, std::size_t end, double radius,
-           std::vector<std::vector<Eigen::Vector3d>>& patches) {
+           double bulge, std::vector<std::vector<Eigen::Vector3d>>& patches) {
   Aabb box;
   for (std::size_t i = begin; i < end; ++i)
     for (const auto& c : pieces[i].corners) box.extend(c);
-  if (end - begin == 1 || 0.5 * box.size().norm() <= radius) {
+  if (end - begin == 1 ||
+      (0.5 * box.size().norm() <= radius && !bulges(pieces, begin, end, bulge))) {
     std::vector<Eigen::Vector3d> points;
     for (std::size_t i = begin; i < end; ++i)
       for (const auto& c : pieces[i].corners) {
@@ -47,8 +59,8 @@ void split(std::vector<Piece>& pieces, std::size_t begin, std::size_t end, doubl
       pieces.begin() + static_cast<std::ptrdiff_t>(middle),
       pieces.begin() + static_cast<std::ptrdiff_t>(end),
       [axis](const Piece& a, const Piece& b) { return a.centroid()[axis] < b.centroid()[axis]; });
-  split(pieces, begin, middle, radius, patches);
-  split(pieces, middle, end, radius, patches);
+  split(pieces, begin, middle, radius, bulge, patches);
+  split(pieces, middle, end, radius, bulge, patches);
 }
 
 // Below this a patch would be too flat for the simulator to take its hull.
@@ -86,7 +98,7 @@ double pieceThickness(const TriangleBins& bins, const Piece& piece, int own, dou
 }  // namespace
 
 std::vector<std::vector<Eigen::Vector3d>> contactPatches(const TriangleMesh& mesh, double radius_mm,
-                                                         double thickness_mm) {
+                                                         double thickness_mm, double max_bulge_mm) {
   if (mesh.triangleCount() == 0) return {};
   std::vector<Piece> pieces;
   std::vector<Eigen::Vector3d> corners;
@@ -104,7 +116,7 @@ std::vector<std::vector<Eigen::Vector3d>> contactPatches(const TriangleMesh& mes
     }
   }
   std::vector<std::vector<Eigen::Vector3d>> patches;
-  if (!pieces.empty()) split(pieces, 0, pieces.size(), radius_mm, patches);
+  if (!pieces.empty()) split(pieces, 0, pieces.size(), radius_mm, max_bulge_mm, patches);
   return patches;
 }
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <limits>
 #include <vector>
 
 #include "core/geometry/TriangleMesh.h"
@@ -15,7 +16,11 @@ namespace evograsp {
 // twice that (a thin wall), they move half its width, so the hull does not reach through. Patches
 // are found by halving the triangle set across its longest side until each fits in a sphere of
 // `radius_mm`. Deterministic.
-std::vector<std::vector<Eigen::Vector3d>> contactPatches(const TriangleMesh& mesh, double radius_mm,
-                                                         double thickness_mm);
+// Where the surface is concave, a patch whose corners stand more than `max_bulge_mm` in front of
+// one of its faces is halved further (down to single pieces): its hull would bridge the hollow
+// and touch what lies in it (a finger through a mug's handle) though the surface does not.
+std::vector<std::vector<Eigen::Vector3d>> contactPatches(
+    const TriangleMesh& mesh, double radius_mm, double thickness_mm,
+    double max_bulge_mm = std::numeric_limits<double>::infinity());
 
 }  // namespace evograsp

@@ -33,6 +33,11 @@ struct PhysicsParameters {
   double max_penetration_mm = 10.0;
   double timestep = 0.004;         // s
   double contact_patch_mm = 16.0;  // the radius of the patches a link touches with
+  // When positive, object patches on concave surface are halved further until their corners
+  // stand no more than this in front of their faces (ContactPatches.h): a hull bridging a hollow
+  // (a mug's handle) then no longer touches a finger in it. Off by default: at 6 mm the GraspIt!
+  // human hand's mug grasps held 46 of 50 instead of 40, but the test ran at half the speed.
+  double contact_bulge_mm = 0.0;
   // A push ends early once the object has come to rest under it: when, for this long, it moves
   // too slowly for the time left to carry it a tenth of the way to a limit. 0 runs every push in
   // full.

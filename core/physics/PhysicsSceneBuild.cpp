@@ -67,6 +67,7 @@ const NumberRule kNumberRules[] = {
     {&PhysicsParameters::push_acceleration, "the push acceleration", true},
     {&PhysicsParameters::max_penetration_mm, "the penetration limit", true},
     {&PhysicsParameters::settle_seconds, "the settling time", true},
+    {&PhysicsParameters::contact_bulge_mm, "the contact patch bulge", true},
 };
 
 void checkParameters(const PhysicsParameters& p) {
@@ -140,7 +141,9 @@ void addObjectBody(io::MjcfScene& extras, const ObjectModel& object, const Physi
   world << "    <body name=\"evograsp_object\">\n      <freejoint name=\"evograsp_object\"/>\n"
         << "      <geom name=\"evograsp_object\" type=\"mesh\" mesh=\"evograsp_object\" mass=\""
         << p.object_mass_kg << "\" contype=\"0\" conaffinity=\"0\" group=\"3\"/>\n";
-  const auto patches = contactPatches(object.mesh, p.contact_patch_mm, 2.0);
+  const double bulge =
+      p.contact_bulge_mm > 0 ? p.contact_bulge_mm : std::numeric_limits<double>::infinity();
+  const auto patches = contactPatches(object.mesh, p.contact_patch_mm, 2.0, bulge);
   for (std::size_t i = 0; i < patches.size(); ++i) {
     assets << "    <mesh name=\"evograsp_object_patch" << i
            << "\" scale=\"0.001 0.001 0.001\" vertex=\"";

@@ -73,7 +73,7 @@ std::vector<RankedFinalGrasp> finalGraspsOf(const GraspProblem& problem, const S
   if (options.candidates != 0 && options.candidates < options.count)
     throw InvalidArgument("final grasps: the candidates (" + std::to_string(options.candidates) +
                           ") must be at least the count k (" + std::to_string(options.count) + ")");
-  const int candidates = options.candidates > 0 ? options.candidates : 2 * options.count;
+  const int candidates = finalCandidates(options);
   const std::vector<int> chosen = distinctEntries(space, best, options, candidates);
   std::vector<RankedFinalGrasp> out(chosen.size());
   if (chosen.empty()) return out;

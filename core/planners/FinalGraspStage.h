@@ -14,8 +14,9 @@ struct FinalStageOptions {
   int count = 5;  // k: final grasps reported, 0 turns the stage off
   // Distinct pre-grasps carried through, best first; the k best final grasps among them are
   // reported. More candidates than k give a plan whose first pre-grasps close badly a second
-  // chance at force closure.
-  // 0 means twice k.
+  // chance at force closure, and leave out the weak ones: with 2k, a human hand's lower-ranked
+  // grasps often had ε below 0.01 and slipped in physics; with 4k, none below 0.02.
+  // 0 means four times k (finalCandidates).
   int candidates = 0;
   // Two pre-grasps are distinct when their hand poses are farther apart than this in position
   // or in angle; of close ones only the better (earlier in the best list) is carried through.
@@ -34,6 +35,11 @@ struct FinalStageOptions {
   double refine_k_end = 70000;
   FinalGraspOptions grasp;  // the `quality` command's defaults
 };
+
+// How many pre-grasps the stage carries through: `candidates`, or 4k when that is 0.
+inline int finalCandidates(const FinalStageOptions& options) {
+  return options.candidates > 0 ? options.candidates : 4 * options.count;
+}
 
 // The first `candidates` distinct entries of `best` (sorted best first) in `space`, refined,
 // approached, closed and scored on the pool; the `count` best by Q_final (ties keep the

@@ -225,8 +225,7 @@ nlohmann::json planParametersJson(const PlanRequest& r, const SearchSpace& space
   j["best_size"] = r.best_list_size;
   j["final_grasps"] = r.final_stage.count;
   j["refine_steps"] = r.final_stage.refine_steps;
-  j["final_candidates"] =
-      r.final_stage.candidates > 0 ? r.final_stage.candidates : 2 * r.final_stage.count;
+  j["final_candidates"] = finalCandidates(r.final_stage);
   nlohmann::json ranges = nlohmann::json::object();
   for (const auto& v : space.ranges()) ranges[v.name] = {v.min, v.max};
   j["ranges"] = ranges;

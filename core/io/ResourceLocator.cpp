@@ -38,32 +38,40 @@ ResourceLocator ResourceLocator::fromEnvironment() {
   return ResourceLocator(std::move(roots));
 }
 
-fs::path ResourceLocator::hand(const std::string& name_or_path) const {
+// A path to an existing file as it is; else the first root's file that `in_root` names for it.
+fs::path ResourceLocator::locate(const std::string& name_or_path, const char* kind,
+                                 fs::path (*in_root)(const fs::path&, const std::string&),
+                                 std::vector<std::string> (ResourceLocator::*available)()
+                                     const) const {
   if (regularFileExists(name_or_path)) return name_or_path;
   if (!looksLikePath(name_or_path))
     for (const auto& root : roots_) {
-      const fs::path p = root / "hands" / name_or_path / (name_or_path + ".xml");
+      const fs::path p = in_root(root, name_or_path);
       if (regularFileExists(p)) return p;
     }
-  throw LoadError(
-      name_or_path, "",
-      looksLikePath(name_or_path)
-          ? "file not found"
-          : "no such built-in hand (available: " + join(handNames()) + "), and no such file");
+  throw LoadError(name_or_path, "",
+                  looksLikePath(name_or_path)
+                      ? "file not found"
+                      : std::string("no such built-in ") + kind +
+                            " (available: " + join((this->*available)()) + "), and no such file");
+}
+
+fs::path ResourceLocator::hand(const std::string& name_or_path) const {
+  return locate(
+      name_or_path, "hand",
+      [](const fs::path& root, const std::string& name) {
+        return root / "hands" / name / (name + ".xml");
+      },
+      &ResourceLocator::handNames);
 }
 
 fs::path ResourceLocator::object(const std::string& name_or_path) const {
-  if (regularFileExists(name_or_path)) return name_or_path;
-  if (!looksLikePath(name_or_path))
-    for (const auto& root : roots_) {
-      const fs::path p = root / "objects" / (name_or_path + ".xml");
-      if (regularFileExists(p)) return p;
-    }
-  throw LoadError(
-      name_or_path, "",
-      looksLikePath(name_or_path)
-          ? "file not found"
-          : "no such built-in object (available: " + join(objectNames()) + "), and no such file");
+  return locate(
+      name_or_path, "object",
+      [](const fs::path& root, const std::string& name) {
+        return root / "objects" / (name + ".xml");
+      },
+      &ResourceLocator::objectNames);
 }
 
 std::vector<std::string> ResourceLocator::handNames() const {

@@ -26,6 +26,12 @@ class ResourceLocator {
   std::vector<std::string> objectNames() const;
 
  private:
+  std::filesystem::path locate(const std::string& name_or_path, const char* kind,
+                               std::filesystem::path (*in_root)(const std::filesystem::path&,
+                                                                const std::string&),
+                               std::vector<std::string> (ResourceLocator::*available)()
+                                   const) const;
+
   std::vector<std::filesystem::path> roots_;
 };
 
